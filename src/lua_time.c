@@ -272,7 +272,7 @@ static const char *const sim_keys[] = {
     "periods", "modes",      "free_surface", "restoring", "coupling",        "newmark",
     "ramp",   "method",      "n",            "transom",  "diffraction",      "roll_damping",
     "damping", "controller", "initial",      "output",   "omega_e_min",      "threads",
-    "update_every", NULL};
+    "update_every", "map_tol", NULL};
 
 /* Fill o from the option table at opt (raises on misuse). */
 static void parse_opts(lua_State *L, int opt, const tds_hull *h, tds_td_opts *o, double *duration,
@@ -361,6 +361,9 @@ static void parse_opts(lua_State *L, int opt, const tds_hull *h, tds_td_opts *o,
   if (ue < 1 || ue > 1000)
     luaL_error(L, "option 'update_every': 1..1000 (steps between rebuilds of the sections)");
   o->update_every = (int)ue;
+  o->map_tol = tdslua_optfield(L, opt, "map_tol", 1e-3);
+  if (!(o->map_tol > 0 && o->map_tol < 0.1))
+    luaL_error(L, "option 'map_tol': (0, 0.1) rad (angle tolerance of the warm-started mappings)");
   parse_damping(L, opt, o);
 }
 

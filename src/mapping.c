@@ -430,6 +430,7 @@ struct tds_map_ws {
   double *py, *pz; /* fitting points, by coordinate */
   double *qy, *qz, *dqy, *dqz; /* mapped points and ∂ζ/∂θ there (map_points()) */
   double *thn;   /* line-length update F(θ) */
+  int next_ok;   /* thn is F(θ) of the angles of the last fit (it converged) */
   double *lam;   /* chord fractions of the mapped points */
   tds_pt *C;     /* mapped polyline Q0 M0 Q1 ... (2 maxp) */
   double *gth;   /* start-map grid angles (2 maxp) */
@@ -1073,6 +1074,7 @@ static int iterate(tds_map_ws *w, size_t N, size_t nc, const double *fixed, size
     for (size_t k = 2; k < fnc; k += 2)
       w->half = w->half && fixed[k + 1] == 0;
   }
+  w->next_ok = 0;
   for (int it = 1; it <= maxit; it++) {
     *its = it;
     const double *x = fixed;
@@ -1101,8 +1103,10 @@ static int iterate(tds_map_ws *w, size_t N, size_t nc, const double *fixed, size
     }
     if (!isfinite(gmax))
       return FIT_NAN;
-    if (gmax < o->tol)
+    if (gmax < o->tol) {
+      w->next_ok = 1;
       return FIT_OK;
+    }
     /* Anderson: γ = argmin |g_k - ΔG γ|, θ+ = θ + g - (ΔX + ΔG) γ */
     int mk = hist < AA_M ? hist : AA_M, mixed = 0;
     if (mk > 0) {
@@ -1351,6 +1355,21 @@ static int quick_valid(const tds_pt *p, size_t n, double tol_z)
   return fabs(turn - 2 * TDS_PI) < 1e-6;
 }
 
+/* The angles a warm start from the accepted fit begins with: the last
+ * line-length update F(θ) (iterate() stopped before applying it, its
+ * change under the tolerance), when increasing; it is nearer the fixed
+ * point than θ, so a loose tolerance in a time loop still makes progress
+ * every step instead of stopping at the same distance from it. */
+static const double *next_angles(const tds_map_ws *w, size_t N)
+{
+  if (!w->next_ok)
+    return w->th;
+  for (size_t j = 1; j < N; j++)
+    if (!(w->thn[j] > w->thn[j - 1]))
+      return w->th;
+  return w->thn;
+}
+
 /* Keep the angles of the accepted fit m (the last fit_once) for a warm
  * start from m: in the slot its warm mapping came from (that state is
  * superseded), else in the least recently used slot.  (Not round the
@@ -1369,7 +1388,7 @@ static void remember(tds_map_ws *w, size_t N, const tds_mapping *m)
     q->a = m->a;
     memcpy(q->c, m->c, m->nc * sizeof m->c[0]);
     if (q->valid) {
-      memcpy(q->th, w->th, N * sizeof *w->th);
+      memcpy(q->th, next_angles(w, N), N * sizeof *w->th);
       memcpy(q->u, w->u, N * sizeof *w->u);
     }
     return;
@@ -1388,7 +1407,7 @@ static void remember(tds_map_ws *w, size_t N, const tds_mapping *m)
   q->nc = m->nc;
   q->a = m->a;
   memcpy(q->c, m->c, m->nc * sizeof m->c[0]);
-  memcpy(w->mem_th + s * w->maxp, w->th, N * sizeof *w->th);
+  memcpy(w->mem_th + s * w->maxp, next_angles(w, N), N * sizeof *w->th);
   memcpy(w->mem_u + s * w->maxp, w->u, N * sizeof *w->u);
 }
 

@@ -540,10 +540,13 @@ int tds_td_new(const tds_hull *h, const tds_td_opts *opts, const double xi0[6], 
   if (o.ncoef)
     td->mo.n = o.ncoef;
   td->mo.validate = 0; /* contours come from the wetted room, already clean */
-  /* Warm starts from the previous step: 1e-4 rad instead of the mapping's
-   * 1e-5 takes ~20 % of the mapping's work off every step; the Series 60
-   * small-wave RAOs of test_timedomain move by < 1e-5 relative. */
-  td->mo.tol = o.map_tol > 0 ? o.map_tol : 1e-4;
+  /* Warm starts from the previous step: 1e-3 rad instead of the mapping's
+   * 1e-5 halves the mapping's work (1.8 angle iterations a step instead of
+   * 3.5 at 1e-4): each step begins from the last update of the step
+   * before, so the angles keep closing on the moving fixed point.  The
+   * Series 60 RAOs move by < 0.1 % (test_timedomain td-maptol), a tenth
+   * of the T/50 step's own error. */
+  td->mo.tol = o.map_tol > 0 ? o.map_tol : 1e-3;
   if ((st = tds_sechydro_wetted_ws(h, &td->wws, err))) {
     tds_td_free(td);
     return st;

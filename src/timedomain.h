@@ -71,7 +71,7 @@ typedef struct {
   double ramp;         /* ramp-in time of the wave, s (0: none); r = (1 - cos(π t/ramp))/2 */
   int method;          /* TDS_MAP_MULTI (default) or TDS_MAP_LEWIS */
   size_t ncoef;        /* mapping coefficients (0: mapping default) */
-  double map_tol;      /* angle tolerance of the warm-started mapping, rad (0: 1e-4) */
+  double map_tol;      /* angle tolerance of the warm-started mapping, rad (0: 1e-3) */
   int update_every;    /* sections cut, mapped and solved (A, B, F) every k-th step, held
                           in between; hydrostatics, mass, damping and the wave phase
                           every step (1 = every step; 0 = 1) */

@@ -295,10 +295,11 @@ static void test_coupling(void)
 {
   const double U = 0.2 * sqrt(G * L), w0 = 4.0, eta = L / 100;
   /* runs: lagged T/50, iterated T/50, lagged T/200 (reference), and at
-   * T/100 the hydrodynamics rebuilt every step and every second step */
-  double r[5][2];
-  const int spp[5] = {50, 50, 200, 100, 100}, every[5] = {1, 1, 1, 1, 2};
-  for (int k = 0; k < 5; k++) {
+   * T/100 the hydrodynamics rebuilt every step and every second step, and
+   * every step with the mappings converged to 1e-6 rad (default 1e-3) */
+  double r[6][2];
+  const int spp[6] = {50, 50, 200, 100, 100, 100}, every[6] = {1, 1, 1, 1, 2, 1};
+  for (int k = 0; k < 6; k++) {
     tds_td_opts o;
     opts(&o, eta, w0, U);
     double we = w0 + w0 * w0 / G * U;
@@ -306,6 +307,8 @@ static void test_coupling(void)
     o.restoring = TDS_TD_EXACT;
     o.coupling = k == 1 ? TDS_TD_ITERATED : TDS_TD_LAGGED;
     o.update_every = every[k];
+    if (k == 5)
+      o.map_tol = 1e-6;
     double x0[6] = {0, 0, 0, 0, 0, 0};
     tds_hydro hs;
     tds_error e;
@@ -331,6 +334,15 @@ static void test_coupling(void)
     check_true(j ? "td-update-110" : "td-update-100", e_hold <= e_lag,
                "%s: update_every = 2 changes the RAO by %.2e, less than the T/50 step error %.2e",
                j ? "pitch" : "heave", e_hold, e_lag);
+    /* the mappings' angle tolerance: 1e-3 rad against 1e-6 must move the
+     * RAO by under 0.1 % (measured 0.06 % in pitch at resonance), and by
+     * less than the T/50 step does */
+    double e_tol = fabs(r[3][j] / r[5][j] - 1);
+    printf("info: %s RAO at T/100, mapping tolerance 1e-3 against 1e-6 rad: %.3f %%\n",
+           j ? "pitch" : "heave", 100 * e_tol);
+    check_true(j ? "td-maptol-110" : "td-maptol-100", e_tol <= fmin(1e-3, e_lag),
+               "%s: map_tol 1e-3 changes the RAO by %.2e (< 1e-3 and < the T/50 step error %.2e)",
+               j ? "pitch" : "heave", e_tol, e_lag);
   }
 }
 

@@ -104,6 +104,8 @@ check.rel("time-update-100", f2.heave.rao, f.heave.rao, 0.005, "update_every = 2
 check.rel("time-update-110", f2.pitch.rao, f.pitch.rao, 0.005, "update_every = 2: pitch RAO within 0.5 % of every step")
 check.errors("time-update-120", function() hull:simulate{wave = {amplitude = 0.01, omega = 4}, update_every = 0} end,
   "update_every")
+check.errors("time-maptol-100", function() hull:simulate{wave = {amplitude = 0.01, omega = 4}, map_tol = 0} end,
+  "map_tol")
 
 -- bad options
 check.errors("time-err-100", function() hull:simulate{fn = 0.2} end, "option 'wave'")
