@@ -50,7 +50,9 @@ struct tds_rad2d_ws {
   double ct_a, ct_c[TDS_MAP_MAXC];
   double complex *e0, *e1;       /* n_an each: Gram–Schmidt vectors */
   double complex *za, *zb;       /* reference route: n_an * (2 n_mp + 3), n_an * 3 */
-  double *pr, *pi, *qr, *qi;     /* np: σ^{-n}, σ^{-n}/n (real, imaginary) */
+  double *pr, *pi, *qr, *qi;     /* n_an * np: σ_q^{-n}, σ_q^{-n}/n (real, imaginary) at the
+                                  fixed angles, tabulated once (they are the map's
+                                  building blocks: no power recurrence per solve) */
   double *inv;                   /* np: 1/n */
   double *fy, *fz, *fdy, *fdz;   /* scratch contour for tds_rad2d_froude_krylov */
 };
@@ -145,10 +147,10 @@ tds_rad2d_ws *tds_rad2d_ws_new(size_t n_mp, size_t n_an)
   w->e1 = malloc(n_an * sizeof *w->e1);
   w->za = malloc(n_an * (nc + 2) * sizeof *w->za);
   w->zb = malloc(n_an * 3 * sizeof *w->zb);
-  w->pr = malloc(w->np * sizeof *w->pr);
-  w->pi = malloc(w->np * sizeof *w->pi);
-  w->qr = malloc(w->np * sizeof *w->qr);
-  w->qi = malloc(w->np * sizeof *w->qi);
+  w->pr = malloc(n_an * w->np * sizeof *w->pr);
+  w->pi = malloc(n_an * w->np * sizeof *w->pi);
+  w->qr = malloc(n_an * w->np * sizeof *w->qr);
+  w->qi = malloc(n_an * w->np * sizeof *w->qi);
   w->inv = malloc(w->np * sizeof *w->inv);
   w->fy = malloc(n_an * sizeof *w->fy);
   w->fz = malloc(n_an * sizeof *w->fz);
@@ -170,6 +172,17 @@ tds_rad2d_ws *tds_rad2d_ws_new(size_t n_mp, size_t n_an)
     w->sw[q] = 1.0; /* least-squares weight of angle q: see the header */
     w->sth[q] = sin(w->theta[q]);
     w->cth[q] = cos(w->theta[q]);
+    /* σ^{-j} by the recurrence the solves used to run (same bits) */
+    const double cr = w->sth[q], ci = -w->cth[q]; /* 1/σ = conj(σ), σ = sin θ + i cos θ */
+    double *pr = w->pr + q * w->np, *pi = w->pi + q * w->np;
+    double *qr = w->qr + q * w->np, *qi = w->qi + q * w->np;
+    pr[0] = 1, pi[0] = 0, qr[0] = qi[0] = 0;
+    for (size_t j = 1; j < w->np; j++) {
+      pr[j] = pr[j - 1] * cr - pi[j - 1] * ci;
+      pi[j] = pr[j - 1] * ci + pi[j - 1] * cr;
+      qr[j] = pr[j] * w->inv[j];
+      qi[j] = pi[j] * w->inv[j];
+    }
   }
   return w;
 }
@@ -392,19 +405,18 @@ static int contour(const tds_rad2d_ws *w, const tds_mapping *m, size_t q0, doubl
   double a = m->a, tolz = -1e-3 * a;
   for (size_t q = q0; q < w->n_an; q++) {
     double th = w->theta[q];
-    double complex sig = w->sth[q] + I * w->cth[q], p1 = conj(sig), p = 1;
-    double complex zeta = sig, dsum = sig;
+    /* ζ = a (σ + Σ c_k σ^{-k}), ζ_θ = -i a (σ - Σ k c_k σ^{-k}), σ^{-k} tabulated */
+    const double *pr = w->pr + q * w->np, *pi = w->pi + q * w->np;
+    double zr = w->sth[q], zi = w->cth[q], sr = zr, si = zi;
     for (size_t k = 0; k < m->nc; k++) {
-      zeta += m->c[k] * p;
-      dsum -= (double)k * m->c[k] * p;
-      p *= p1;
+      const double ck = m->c[k], kc = (double)k * ck;
+      zr += ck * pr[k], zi += ck * pi[k];
+      sr -= kc * pr[k], si -= kc * pi[k];
     }
-    zeta *= a;
-    double complex dzeta = -I * a * dsum;
-    y[q] = creal(zeta);
-    z[q] = cimag(zeta);
-    dy[q] = creal(dzeta);
-    dz[q] = cimag(dzeta);
+    y[q] = a * zr;
+    z[q] = a * zi;
+    dy[q] = a * si; /* -i a (sr + i si) = a si - i a sr */
+    dz[q] = -a * sr;
     if (!(z[q] >= tolz))
       return tds_error_set(err, TDS_EINVAL,
                            "radiation: mapped contour rises above the waterline (z = %g m at "
@@ -551,8 +563,7 @@ static void build(tds_rad2d_ws *w, const tds_mapping *m, int hf, double k, size_
   const size_t n = w->n_an, M = 2 * n_mp + 1, nm = 2 * n_mp, ncol = nm + 1, ld = ncol + NRHS;
   const size_t nc = m->nc, nmax = M + (nc ? nc - 1 : 0);
   const double a = m->a, ka = hf ? 1 : k * a;
-  double *pr = w->pr, *pi = w->pi, *qr = w->qr, *qi = w->qi;
-  const double *inv = w->inv;
+
   /* The multipoles' pieces σ^{-m} and g_m depend on the map only: kept in
    * w->mc (Re σ^{-m}, Im σ^{-m}, Re g_m, Im g_m per point and m) and reused
    * while the same map comes back (frequency sweeps, FK after a solve). */
@@ -564,17 +575,10 @@ static void build(tds_rad2d_ws *w, const tds_mapping *m, int hf, double k, size_
     w->mc_valid = 0;
     w->mc_hits = 0;
     w->ne_valid = 0;
+    (void)nmax; /* < w->np: the tables reach it */
     for (size_t q = q0; q < n; q++) {
-      const double cr = w->sth[q], ci = -w->cth[q]; /* 1/σ = conj(σ), σ = sin θ + i cos θ */
-      pr[0] = 1;
-      pi[0] = 0;
-      qr[0] = qi[0] = 0;
-      for (size_t j = 1; j <= nmax; j++) {
-        pr[j] = pr[j - 1] * cr - pi[j - 1] * ci;
-        pi[j] = pr[j - 1] * ci + pi[j - 1] * cr;
-        qr[j] = pr[j] * inv[j];
-        qi[j] = pi[j] * inv[j];
-      }
+      const double *pr = w->pr + q * w->np, *pi = w->pi + q * w->np;
+      const double *qr = w->qr + q * w->np, *qi = w->qi + q * w->np;
       /* g_m = -σ^{-(m-1)}/(m-1) + Σ_k k c_k σ^{-(m+k)}/(m+k), m = 2..M */
       double *c4 = w->mc + q * 4 * nm, *gr = c4 + 2 * nm, *gi = c4 + 3 * nm;
       for (size_t mm = 2; mm <= M; mm++) {
