@@ -276,7 +276,8 @@ static void project_angle(tds_pt P, double th0, double s0, double c0, tds_pt z0,
   }
 }
 
-static double seg_dist(tds_pt p, tds_pt a, tds_pt b)
+/* Squared distance from p to the segment a-b. */
+static double seg_dist2(tds_pt p, tds_pt a, tds_pt b)
 {
   double ey = b.y - a.y, ez = b.z - a.z, l2 = ey * ey + ez * ez;
   double t = l2 > 0 ? ((p.y - a.y) * ey + (p.z - a.z) * ez) / l2 : 0;
@@ -285,7 +286,7 @@ static double seg_dist(tds_pt p, tds_pt a, tds_pt b)
   if (t > 1)
     t = 1;
   double dy = p.y - a.y - t * ey, dz = p.z - a.z - t * ez;
-  return sqrt(dy * dy + dz * dz);
+  return dy * dy + dz * dz;
 }
 
 /* Schur–Cohn step-down: 1 if every root of Σ_{i=0}^{deg} p_i z^i (p_deg != 0)
@@ -1285,10 +1286,11 @@ static int fit_once(tds_map_ws *w, const fitctx *fc, size_t nc, const tds_map_op
       s1 = fc->nin - 2;
     double best = INFINITY;
     for (size_t s = s0; s <= s1; s++) {
-      double d = seg_dist(q, w->pts[s], w->pts[s + 1]);
+      double d = seg_dist2(q, w->pts[s], w->pts[s + 1]);
       if (d < best)
         best = d;
     }
+    best = sqrt(best);
     if (best > tdev)
       tdev = best;
   }
