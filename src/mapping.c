@@ -270,8 +270,8 @@ static void project_angle(tds_pt P, double th0, double s0, double c0, tds_pt z0,
     double th = th0 + step;
     th = th > TDS_PI / 2 ? TDS_PI / 2 : (th < -TDS_PI / 2 ? -TDS_PI / 2 : th);
     double d = th - th0, d2 = d * d;
-    double sd = d * (1 - d2 / 6 * (1 - d2 / 20 * (1 - d2 / 42 * (1 - d2 / 72))));
-    double cd = 1 - d2 / 2 * (1 - d2 / 12 * (1 - d2 / 30 * (1 - d2 / 56 * (1 - d2 / 90))));
+    double sd = d * (1 - d2 * (1.0 / 6) * (1 - d2 * (1.0 / 20) * (1 - d2 * (1.0 / 42) * (1 - d2 * (1.0 / 72)))));
+    double cd = 1 - d2 * 0.5 * (1 - d2 * (1.0 / 12) * (1 - d2 * (1.0 / 30) * (1 - d2 * (1.0 / 56) * (1 - d2 * (1.0 / 90)))));
     *s = s0 * cd + c0 * sd, *c = c0 * cd - s0 * sd;
   }
 }
@@ -695,8 +695,8 @@ static void rotate_trig(tds_map_ws *w, size_t N, const double *thold)
     double d = w->th[j] - thold[j - 1];
     if (fabs(d) < 0.05) {
       double d2 = d * d;
-      double sd = d * (1 - d2 / 6 * (1 - d2 / 20 * (1 - d2 / 42)));
-      double cd = 1 - d2 / 2 * (1 - d2 / 12 * (1 - d2 / 30 * (1 - d2 / 56)));
+      double sd = d * (1 - d2 * (1.0 / 6) * (1 - d2 * (1.0 / 20) * (1 - d2 * (1.0 / 42))));
+      double cd = 1 - d2 * 0.5 * (1 - d2 * (1.0 / 12) * (1 - d2 * (1.0 / 30) * (1 - d2 * (1.0 / 56))));
       double s = w->sn[j], cc = w->cs[j];
       w->sn[j] = s * cd + cc * sd;
       w->cs[j] = cc * cd - s * sd;
@@ -828,12 +828,15 @@ static void eval_many(const double *x, size_t nc, size_t n, const double *restri
 static double levinson(size_t n, const double *t, const double *b, double *x, double *y)
 {
   double t0 = t[0];
-  if (!(t0 > 0))
+  if (!(t0 > 0) || n > TDS_MAP_MAXC + 1)
     return 0;
+  double r[TDS_MAP_MAXC + 1] = {0}; /* t / t0, divided once (the loops only multiply) */
+  for (size_t i = 1; i < n; i++)
+    r[i] = t[i] / t0;
   x[0] = b[0] / t0;
   if (n == 1)
     return 1;
-  double beta = 1, alpha = -t[1] / t0;
+  double beta = 1, alpha = -r[1];
   y[0] = alpha;
   for (size_t k = 1; k < n; k++) {
     beta *= 1 - alpha * alpha;
@@ -841,15 +844,15 @@ static double levinson(size_t n, const double *t, const double *b, double *x, do
       return 0;
     double s = b[k] / t0;
     for (size_t i = 0; i < k; i++)
-      s -= t[i + 1] / t0 * x[k - 1 - i];
+      s -= r[i + 1] * x[k - 1 - i];
     double mu = s / beta;
     for (size_t i = 0; i < k; i++) /* x(1:k) += μ y(k:-1:1), in place by pairs */
       x[i] += mu * y[k - 1 - i];
     x[k] = mu;
     if (k + 1 < n) {
-      double sa = t[k + 1] / t0;
+      double sa = r[k + 1];
       for (size_t i = 0; i < k; i++)
-        sa += t[i + 1] / t0 * y[k - 1 - i];
+        sa += r[i + 1] * y[k - 1 - i];
       alpha = -sa / beta;
       for (size_t i = 0, jj = k - 1; i <= jj; i++, jj--) { /* y(1:k) += α y(k:-1:1) */
         double yi = y[i], yj = y[jj];
@@ -1010,9 +1013,13 @@ static void line_length(tds_map_ws *w, size_t N, const double *x, size_t nc)
     L += sqrt(dy * dy + dz * dz);
     f[j] = L;
   }
-  if (L > 0)
-    for (size_t j = 1; j < N; j++)
-      f[j] /= L;
+  if (L > 0) {
+    const double iL = 1 / L; /* a product each (capped at 1: iL may round up) */
+    for (size_t j = 1; j < N; j++) {
+      double v = f[j] * iL;
+      f[j] = v < 1 ? v : 1;
+    }
+  }
   f[N - 1] = 1;
   angles_from_table(w->lam, w->th, N, w->u, N, w->thn);
 }
