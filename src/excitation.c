@@ -35,8 +35,8 @@ int tds_exc_omega0(double omega_e, double U, double mu, double g, double *omega0
 }
 
 /* Taylor coefficients of φ1(d) = (e^d - 1)/d = Σ d^k/(k+1)! and
- * φ2(d) = (e^d (d - 1) + 1)/d² = Σ d^k (k+1)/(k+2)!, k = 0..9: for
- * |d| < 0.05 the first term left out is below 3e-21. */
+ * φ2(d) = (e^d (d - 1) + 1)/d² = Σ d^k (k+1)/(k+2)!, k = 0..9 (the
+ * loop below takes as many as |d| needs). */
 static const double PHI1[10] = {1.0,
                                 1.0 / 2,
                                 1.0 / 6,
@@ -81,9 +81,13 @@ void tds_exc_fk_contour(const tds_wave *w, double x1, const tds_pt *p, size_t n,
     }
     double dr = -K * dz, di = K * dy * s; /* d = K (i dy s - dz) */
     double p1r, p1i, p2r, p2i, nr, ni;    /* φ1, φ2; e^{κ(b)} */
-    if (dr * dr + di * di < 0.0025) {
-      p1r = PHI1[9], p1i = 0, p2r = PHI2[9], p2i = 0;
-      for (int k = 8; k >= 0; k--) {
+    double d2 = dr * dr + di * di;
+    if (d2 < 0.0025) {
+      /* terms k < kt: the first left out, |d|^kt/(kt+1)!, is below 6e-19
+       * (|d| < 0.01, 7 terms; |d| < 0.05, 9) */
+      int kt = d2 < 1e-4 ? 7 : 9;
+      p1r = PHI1[kt - 1], p1i = 0, p2r = PHI2[kt - 1], p2i = 0;
+      for (int k = kt - 2; k >= 0; k--) {
         double t1 = PHI1[k] + dr * p1r - di * p1i, t2 = PHI2[k] + dr * p2r - di * p2i;
         p1i = dr * p1i + di * p1r, p1r = t1;
         p2i = dr * p2i + di * p2r, p2r = t2;
