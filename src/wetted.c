@@ -604,6 +604,15 @@ static void box_range(const double *N, const double *b, double scale, double *lo
   *lo = l - pad, *hi = h + pad;
 }
 
+/* Steady-frame y and z of a body point (4.4): tds_frame_to_steady's rows 2
+ * and 3, the same arithmetic, inlined (x is the plane's, known). */
+static inline void steady_yz(const tds_frame *f, const double xb[3], double *y, double *z)
+{
+  const double *r = f->r;
+  *y = r[3] * xb[0] + r[4] * xb[1] + r[5] * xb[2] + f->t[1];
+  *z = r[6] * xb[0] + r[7] * xb[1] + r[8] * xb[2] + f->t[2];
+}
+
 static void new_attitude(tds_wetted_ws *w, const double xi[6])
 {
   tds_attitude_frame(xi, &w->f);
@@ -662,12 +671,12 @@ static int walk(tds_wetted_ws *w, int t0, double c)
     const double *xa = &w->xyz[3 * a], *xb = &w->xyz[3 * b];
     double xp[3] = {xa[0] + s * (xb[0] - xa[0]), xa[1] + s * (xb[1] - xa[1]),
                     xa[2] + s * (xb[2] - xa[2])};
-    double xs[3];
-    tds_frame_to_steady(&w->f, xp, xs); /* (4.4) */
+    double ys, zs;
+    steady_yz(&w->f, xp, &ys, &zs); /* (4.4) */
     if (w->ln == w->lcap && loop_reserve(w, w->ln + 1) != TDS_OK)
       return TDS_ENOMEM;
-    w->lp[w->ln].y = xs[1];
-    w->lp[w->ln].z = xs[2] - w->h_g;
+    w->lp[w->ln].y = ys;
+    w->lp[w->ln].z = zs - w->h_g;
     w->lt[w->ln] = w->ttype[t];
     w->ln++;
     t = w->nb[3 * t + j] / 3;
@@ -728,10 +737,10 @@ static int band_loop(tds_wetted_ws *w, size_t r, double c)
       const double *xa = &X[3 * a], *xb = &X[3 * b];
       double xp[3] = {xa[0] + s * (xb[0] - xa[0]), xa[1] + s * (xb[1] - xa[1]),
                       xa[2] + s * (xb[2] - xa[2])};
-      double xs[3];
-      tds_frame_to_steady(&w->f, xp, xs); /* (4.4) */
-      w->lp[2 * k + (size_t)e].y = xs[1];
-      w->lp[2 * k + (size_t)e].z = xs[2] - w->h_g;
+      double ys, zs;
+      steady_yz(&w->f, xp, &ys, &zs); /* (4.4) */
+      w->lp[2 * k + (size_t)e].y = ys;
+      w->lp[2 * k + (size_t)e].z = zs - w->h_g;
     }
     /* segments into point 2k (from the diagonal of quad k-1) and into 2k+1
      * (within quad k): the deck is quad ng-1 */
@@ -751,10 +760,10 @@ static int ring_loop(tds_wetted_ws *w, size_t r)
     return TDS_ENOMEM;
   size_t base = (r + 1 < w->nring ? r : r - 1) * ng;
   for (size_t k = 0; k < ng; k++) {
-    double xs[3];
-    tds_frame_to_steady(&w->f, &w->xyz[3 * (r * ng + k)], xs); /* (4.4) */
-    w->lp[k].y = xs[1];
-    w->lp[k].z = xs[2] - w->h_g;
+    double ys, zs;
+    steady_yz(&w->f, &w->xyz[3 * (r * ng + k)], &ys, &zs); /* (4.4) */
+    w->lp[k].y = ys;
+    w->lp[k].z = zs - w->h_g;
     w->lt[k] = k == 0 ? w->ttype[2 * (base + ng - 1)] : w->ttype[2 * (base + k - 1)];
   }
   set_one_loop(w, m);
