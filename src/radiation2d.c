@@ -241,7 +241,8 @@ static inline double norm2(double complex z) { return creal(z) * creal(z) + cima
  *     axis is ~ π e^{Re u} ≤ π e^{-|u|+10}: below 1e-13 everywhere);
  *   otherwise: continued fraction (modified Lentz), which converges in
  *     < 40 iterations there (|u| > 5, at least 40 degrees off the cut). */
-static double complex expint_upper(double complex u)
+/* As below, with e^u given (eu; the caller often has it). */
+static double complex expint_upper_e(double complex u, double complex eu)
 {
   double x = creal(u), r = sqrt(x * x + cimag(u) * cimag(u));
   if (r >= 40) {
@@ -261,16 +262,17 @@ static double complex expint_upper(double complex u)
     return s;
   }
   if (r <= 2 || r + x <= 10) {
-    double complex t = 1, s = 0;
+    double complex t = 1, sum = 0;
     for (int n = 1; n < 300; n++) {
       t *= -u / (double)n;
       double complex d = t / (double)n;
-      s += d;
-      if (norm2(d) <= 1e-34 * norm2(s))
+      sum += d;
+      if (norm2(d) <= 1e-34 * norm2(sum))
         break;
     }
+    const double sr = creal(sum), si = cimag(sum);
     double complex lg = log(r) + I * atan2(cimag(u), x); /* atan2(+0, x < 0) = π on the axis */
-    return cexp(u) * (-EULER_GAMMA - lg - s);
+    return eu * (-EULER_GAMMA - lg - (sr + I * si));
   }
   /* e^u E1(u) = 1/(u+1 - 1²/(u+3 - 2²/(u+5 - ...))) */
   double complex b = u + 1.0, c = 1e300, d = 1.0 / b, h = d;
@@ -292,6 +294,13 @@ static double complex expint_upper(double complex u)
   return h;
 }
 
+/* Im u >= 0: see expint_upper_e. */
+static double complex expint_upper(double complex u)
+{
+  double r = sqrt(creal(u) * creal(u) + cimag(u) * cimag(u));
+  return expint_upper_e(u, (r >= 40 || !(r <= 2 || r + creal(u) <= 10)) ? 0 : cexp(u));
+}
+
 double complex tds_rad2d_expint(double complex u)
 {
   if (cimag(u) < 0)
@@ -305,14 +314,16 @@ static void source_dipole(double k, double a, double yp, double z, double comple
                           double complex *w0i, double complex *w1r, double complex *w1i)
 {
   double complex u = -k * z + I * (k * fabs(yp));
-  double complex F = expint_upper(u);
+  /* e^u = e^{-kz} e^{i k|y|}: the wave term E below and the series' factor */
+  double ez = exp(-k * z), ky = k * fabs(yp);
+  double complex eu = ez * (cos(ky) + I * sin(ky));
+  double complex F = expint_upper_e(u, eu), E = eu;
   double s = 1;
   if (yp < 0) {
     F = conj(F);
+    E = conj(eu);
     s = -1;
   }
-  double ez = exp(-k * z), ky = k * yp;
-  double complex E = ez * (cos(ky) + I * sin(ky));
   double ka = k * a;
   *w0r = -F - I * TDS_PI * s * E;
   *w0i = TDS_PI * E;
