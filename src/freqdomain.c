@@ -259,7 +259,7 @@ int tds_freq_coefficients(tds_freq_ws *w, double omega0, double U, double mu, td
   r->k = wv.k;
   r->speed = U;
   r->heading = mu;
-  tds_sechydro_opts so = {w->o.diffraction, w->o.fk_mapped, w->rho, w->g};
+  tds_sechydro_opts so = {w->o.diffraction, w->o.fk_mapped, w->rho, w->g, 0};
   for (size_t i = 0; i < w->n; i++) {
     fsec *s = &w->s[i];
     double *a = w->a + 9 * i, *b = w->b + 9 * i;

@@ -65,6 +65,7 @@ void tds_rad2d_params_default(tds_rad2d_params *p)
   p->yc = 0;
   p->zc = 0;
   p->method = TDS_RAD2D_FAST;
+  p->modes = 0;
 }
 
 /* Gauss–Legendre nodes and weights on [-1, 1] (Newton on P_n). */
@@ -981,10 +982,13 @@ static int solve_block_ne(tds_rad2d_ws *w, size_t n_mp, int par, double ka, size
 }
 
 static int solve_symmetric(tds_rad2d_ws *w, size_t n_mp, int hf, double ka, double yc,
-                           double zc, double complex P0[3], double complex P1[3],
+                           double zc, unsigned want, double complex P0[3], double complex P1[3],
                            double complex (*pm)[TDS_RAD2D_MAXCOL], double res2[3],
                            double rhs2[3], tds_error *err)
 {
+  /* the even block (heave) also when roll is wanted about yc != 0 (below) */
+  const int even = (want & TDS_RAD2D_HEAVE) || ((want & TDS_RAD2D_ROLL) && yc != 0);
+  const int odd = (want & (TDS_RAD2D_SWAY | TDS_RAD2D_ROLL)) != 0;
   const size_t n = w->n_an, h = n / 2, ncol = 2 * n_mp + 1, ldg = ncol + NRHS;
   /* spreads of the right-hand sides over all angles (heave odd: mean 0) */
   for (int kk = 0; kk < 3; kk++) {
@@ -1006,24 +1010,39 @@ static int solve_symmetric(tds_rad2d_ws *w, size_t n_mp, int hf, double ka, doub
     ne_prepare(w, n_mp, zc);
   const int th[1] = {5}, mh[1] = {1};
   int st = TDS_OK;
-  if (!ne || solve_block_ne(w, n_mp, 0, ka, 0, mh, Pc, pm, r2))
-    st = solve_block(w, n_mp, 0, 0, hf, 0, th, 1, mh, Pc, pm, r2, err);
-  if (st)
-    return st;
-  P0[1] = Pc[0];
-  P1[1] = 0;
-  res2[1] = r2[0];
+  const size_t ncolg = 2 * n_mp + 1;
+  P0[0] = P0[1] = P0[2] = P1[0] = P1[1] = P1[2] = 0;
+  if (even) {
+    if (!ne || solve_block_ne(w, n_mp, 0, ka, 0, mh, Pc, pm, r2))
+      st = solve_block(w, n_mp, 0, 0, hf, 0, th, 1, mh, Pc, pm, r2, err);
+    if (st)
+      return st;
+    P0[1] = Pc[0];
+    res2[1] = r2[0];
+  } else {
+    memset(pm[1], 0, ncolg * sizeof pm[1][0]);
+    res2[1] = 0;
+  }
   const int ts[2] = {4, 6}, ms[2] = {0, 2};
-  if (!ne || solve_block_ne(w, n_mp, 1, ka, 2, ms, Pc, pm, r2))
-    st = solve_block(w, n_mp, 1, 1, hf, 2, ts, 2, ms, Pc, pm, r2, err);
-  if (st)
-    return st;
-  P0[0] = P0[2] = 0;
-  P1[0] = Pc[0];
-  P1[2] = Pc[1];
-  res2[0] = r2[0];
-  res2[2] = r2[1];
-  if (yc != 0) { /* roll about (yc, zc) = roll about (0, zc) - yc heave */
+  if (odd) {
+    if (!ne || solve_block_ne(w, n_mp, 1, ka, 2, ms, Pc, pm, r2))
+      st = solve_block(w, n_mp, 1, 1, hf, 2, ts, 2, ms, Pc, pm, r2, err);
+    if (st)
+      return st;
+    P1[0] = Pc[0];
+    P1[2] = Pc[1];
+    res2[0] = r2[0];
+    res2[2] = r2[1];
+  } else {
+    memset(pm[0], 0, ncolg * sizeof pm[0][0]);
+    memset(pm[2], 0, ncolg * sizeof pm[2][0]);
+    res2[0] = res2[2] = 0;
+  }
+  if (yc != 0 && !even) { /* roll not wanted, and it cannot be completed: 0 */
+    P1[2] = 0;
+    memset(pm[2], 0, ncolg * sizeof pm[2][0]);
+    res2[2] = 0;
+  } else if (yc != 0) { /* roll about (yc, zc) = roll about (0, zc) - yc heave */
     P0[2] -= yc * P0[1];
     for (size_t j = 0; j < ncol; j++)
       pm[2][j] -= yc * pm[1][j];
@@ -1051,6 +1070,7 @@ int tds_rad2d_solve(tds_rad2d_ws *w, const tds_mapping *m, double omega,
   const double a = m->a, k = hf ? INFINITY : omega * omega / p->g, ka = hf ? 1 : k * a;
   const double yc = p->yc, zc = p->zc;
   const int sym = p->method == TDS_RAD2D_FAST && is_symmetric(m, n);
+  const unsigned want = p->modes ? p->modes : TDS_RAD2D_SWAY | TDS_RAD2D_HEAVE | TDS_RAD2D_ROLL;
   /* The contour depends on the map only: kept while the same map comes
    * back (frequency sweeps); a symmetric one is mapped on the half θ > 0
    * (reflect() makes the rest). */
@@ -1070,7 +1090,7 @@ int tds_rad2d_solve(tds_rad2d_ws *w, const tds_mapping *m, double omega,
     y_s = 0;
     build(w, m, hf, k, n_mp, 0.0, 0.0, zc, n / 2);
     reflect(w, n_mp, hf);
-    if ((st = solve_symmetric(w, n_mp, hf, ka, yc, zc, P0, P1, pm, res2, rhs2, err)))
+    if ((st = solve_symmetric(w, n_mp, hf, ka, yc, zc, want, P0, P1, pm, res2, rhs2, err)))
       return st;
     goto forces;
   }
@@ -1119,10 +1139,17 @@ forces:
      * the dipole odd: the potentials of the half θ > 0, split so, give
      * those of the mirror point as even - odd. */
     const size_t h = n / 2;
+    const int hv = (want & TDS_RAD2D_HEAVE) || ((want & TDS_RAD2D_ROLL) && yc != 0),
+              sr = (want & (TDS_RAD2D_SWAY | TDS_RAD2D_ROLL)) != 0;
+    const int solved[3] = {sr, hv, sr && (hv || yc == 0)}; /* as solve_symmetric */
     for (size_t q = h; q < n; q++) {
       const double *prow = w->phim + q * nm;
       const size_t qm = n - 1 - q;
       for (int kk = 0; kk < 3; kk++) {
+        if (!solved[kk]) {
+          w->phi[kk * n + q] = w->phi[kk * n + qm] = 0;
+          continue;
+        }
         double er = 0, ei = 0, or = 0, oi = 0;
         for (size_t j = 0; j + 1 < nm; j += 2) {
           er += creal(pm[kk][j]) * prow[j], ei += cimag(pm[kk][j]) * prow[j];

@@ -158,7 +158,14 @@ typedef struct {
   double g;      /* m/s^2 (9.81) */
   double yc, zc; /* roll centre, m, section coordinates (z down) (0, 0) */
   int method;    /* TDS_RAD2D_FAST (default) or TDS_RAD2D_ZGELS (reference) */
+  unsigned modes; /* TDS_RAD2D_SWAY | _HEAVE | _ROLL: the modes wanted (0: all).  A
+                     symmetric section's heave decouples from sway and roll, and the
+                     block of modes not wanted is then not solved: their rows and
+                     columns of A and B, potentials and far field come back 0 (an
+                     asymmetric section solves all three in one system anyway) */
 } tds_rad2d_params;
+
+enum { TDS_RAD2D_SWAY = 1, TDS_RAD2D_HEAVE = 2, TDS_RAD2D_ROLL = 4 };
 
 void tds_rad2d_params_default(tds_rad2d_params *p);
 

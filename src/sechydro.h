@@ -44,6 +44,8 @@ typedef struct {
   int diffraction;    /* TDS_EXC_STF, TDS_EXC_SODING, or 0 (none) */
   int fk_mapped;      /* 1: FK in the mapped variable (5.10)-(5.12), calm water only */
   double rho, g;
+  unsigned modes;     /* TDS_RAD2D_SWAY | _HEAVE | _ROLL wanted (0: all; see
+                         tds_rad2d_params: the others may come back 0) */
 } tds_sechydro_opts;
 
 /* Sectional a, b (SI per metre), f, h (per ρ and unit wave amplitude, wave

@@ -59,6 +59,7 @@ struct tds_td {
   /* rooms' workspaces */
   tds_wetted_ws *wws;
   tds_map_opts mo;
+  unsigned want2d; /* the sectional modes the active motions need (TDS_RAD2D_*) */
   /* section evaluators: nthreads workers, worker 0 is the calling thread;
    * workers 1.. are a persistent pool woken once per evaluation */
   int nthreads;
@@ -394,7 +395,7 @@ static int evaluate(tds_td *td, double t, const double x[6], const double v[6], 
     if ((st = tds_wetted_sections(td->wws, x, surf, tsurf, &td->sec, &hydro, &info, err)))
       return st;
     td->job = (td_job){x,           hydro, info, &wv, we, x[1], x[2] - td->hG,
-                       {o->diffraction, 0, td->rho, td->g}, surf, tsurf};
+                       {o->diffraction, 0, td->rho, td->g, td->want2d}, surf, tsurf};
     if ((st = run_sections(td, err)))
       return tds_error_prefix(err, "t = %.4g s", t);
     if ((st = tds_strip_weights(td->n, td->x, td->w, err)))
@@ -540,6 +541,16 @@ int tds_td_new(const tds_hull *h, const tds_td_opts *opts, const double xi0[6], 
   if (o.ncoef)
     td->mo.n = o.ncoef;
   td->mo.validate = 0; /* contours come from the wetted room, already clean */
+  /* Sectional modes: heave for heave and pitch, sway for sway and yaw, roll
+   * for roll (STF: the sectional sway-roll coupling enters only sway, roll
+   * and yaw).  A symmetric section then solves only the blocks needed (a
+   * head-sea heave-pitch run half the 2D work); the coefficients of
+   * inactive modes in tds_td_coefficients are 0. */
+  td->want2d = ((o.modes & (1u << 2 | 1u << 4)) ? TDS_RAD2D_HEAVE : 0) |
+               ((o.modes & (1u << 1 | 1u << 5)) ? TDS_RAD2D_SWAY : 0) |
+               ((o.modes & (1u << 3)) ? TDS_RAD2D_ROLL : 0);
+  if (!td->want2d)
+    td->want2d = TDS_RAD2D_HEAVE; /* surge alone: keep one block (the solve needs one) */
   /* Warm starts from the previous step: 1e-3 rad instead of the mapping's
    * 1e-5 halves the mapping's work (1.8 angle iterations a step instead of
    * 3.5 at 1e-4): each step begins from the last update of the step

@@ -969,6 +969,63 @@ static void test_errors(tds_rad2d_ws *w)
   check_true("rad2d-err-150", ok, "finite results from ω = 1e-4 to 300 rad/s");
 }
 
+/* The modes mask: a symmetric section solves only the blocks asked for,
+ * and those agree to the last bit with the full solve (the blocks are
+ * independent); the others come back 0.  Roll about a centre off the
+ * centreline needs the heave block too; an asymmetric section ignores it. */
+static void test_modes(tds_rad2d_ws *w)
+{
+  tds_mapping m = lewis(0.9, 0.2, -0.05), hm = heeled();
+  tds_rad2d_params p;
+  tds_rad2d_params_default(&p);
+  p.zc = -0.1;
+  const double om = 2.5;
+  tds_rad2d_ws_sweep(w, 0); /* every solve by the same route (no sweep store) */
+  const unsigned want[4] = {TDS_RAD2D_HEAVE, TDS_RAD2D_SWAY, TDS_RAD2D_ROLL,
+                            TDS_RAD2D_SWAY | TDS_RAD2D_ROLL};
+  for (int c = 0; c < 2; c++) { /* roll centre on the centreline, then off it */
+    p.yc = c ? 0.15 : 0;
+    tds_rad2d_result full, part;
+    p.modes = 0;
+    if (solve(w, &m, om, &p, &full))
+      return;
+    int same = 1, zero = 1;
+    for (int k = 0; k < 4; k++) {
+      p.modes = want[k];
+      if (solve(w, &m, om, &p, &part))
+        return;
+      /* potentials solved: heave's block (heave, or roll about yc != 0),
+       * the sway-roll block (sway or roll), roll about yc != 0 only with
+       * heave's; A_ij, B_ij come from φ_j */
+      unsigned wk = want[k];
+      int odd = (wk & (TDS_RAD2D_SWAY | TDS_RAD2D_ROLL)) != 0;
+      int even = (wk & TDS_RAD2D_HEAVE) || ((wk & TDS_RAD2D_ROLL) && p.yc != 0);
+      for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) {
+          double a = part.A[3 * i + j], b = part.B[3 * i + j];
+          if (j == 1 ? even : j == 0 ? odd : odd && (even || p.yc == 0))
+            same = same && a == full.A[3 * i + j] && b == full.B[3 * i + j];
+          else
+            zero = zero && a == 0 && b == 0;
+        }
+    }
+    check_true(c ? "rad2d-modes-110" : "rad2d-modes-100", same,
+               "symmetric section, roll centre y = %g: the modes asked for equal the full solve "
+               "bit for bit", p.yc);
+    check_true(c ? "rad2d-modes-111" : "rad2d-modes-101", zero,
+               "symmetric section, roll centre y = %g: the blocks not asked for are 0", p.yc);
+  }
+  tds_rad2d_result full, part;
+  p.yc = 0, p.modes = 0;
+  solve(w, &hm, om, &p, &full);
+  p.modes = TDS_RAD2D_HEAVE;
+  solve(w, &hm, om, &p, &part);
+  check_true("rad2d-modes-120", memcmp(full.A, part.A, sizeof full.A) == 0 &&
+                                    memcmp(full.B, part.B, sizeof full.B) == 0 && full.A[0] != 0,
+             "asymmetric section: all modes solved whatever the mask");
+  tds_rad2d_ws_sweep(w, 1);
+}
+
 int main(void)
 {
   tds_rad2d_ws *w = tds_rad2d_ws_new(0, 0);
@@ -988,6 +1045,7 @@ int main(void)
   test_irregular(w);
   test_lewis_vs_multi(w);
   test_errors(w);
+  test_modes(w);
   tds_rad2d_ws_free(w);
   return check_summary();
 }
