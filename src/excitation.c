@@ -61,7 +61,8 @@ static const double PHI2[10] = {1.0 / 2,
 void tds_exc_fk_contour(const tds_wave *w, double x1, const tds_pt *p, size_t n, double yG,
                         double zG, double complex f[3])
 {
-  const double K = w->k, s = sin(w->heading);
+  /* sin μ is 0 in head and following seas, not the 1.2e-16 of sin(π) */
+  const double K = w->k, s0 = sin(w->heading), s = fabs(s0) < 1e-15 ? 0.0 : s0;
   f[0] = f[1] = f[2] = 0;
   if (n < 2)
     return;
@@ -87,10 +88,15 @@ void tds_exc_fk_contour(const tds_wave *w, double x1, const tds_pt *p, size_t n,
        * (|d| < 0.01, 7 terms; |d| < 0.05, 9) */
       int kt = d2 < 1e-4 ? 7 : 9;
       p1r = PHI1[kt - 1], p1i = 0, p2r = PHI2[kt - 1], p2i = 0;
-      for (int k = kt - 2; k >= 0; k--) {
-        double t1 = PHI1[k] + dr * p1r - di * p1i, t2 = PHI2[k] + dr * p2r - di * p2i;
-        p1i = dr * p1i + di * p1r, p1r = t1;
-        p2i = dr * p2i + di * p2r, p2r = t2;
+      if (di == 0) { /* head or following seas, or a horizontal segment: d real */
+        for (int k = kt - 2; k >= 0; k--)
+          p1r = PHI1[k] + dr * p1r, p2r = PHI2[k] + dr * p2r;
+      } else {
+        for (int k = kt - 2; k >= 0; k--) {
+          double t1 = PHI1[k] + dr * p1r - di * p1i, t2 = PHI2[k] + dr * p2r - di * p2i;
+          p1i = dr * p1i + di * p1r, p1r = t1;
+          p2i = dr * p2i + di * p2r, p2r = t2;
+        }
       }
       nr = ni = 0; /* e0 + d E, below */
     } else {
