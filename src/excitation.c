@@ -139,13 +139,15 @@ void tds_exc_fk_mapped(const tds_wave *w, double x1, const tds_exc_nodes *c, dou
 
 void tds_exc_diffraction(const tds_wave *w, double x1, const tds_exc_nodes *c, double complex h[3])
 {
-  const double K = w->k, s = sin(w->heading);
+  const double K = w->k, s0 = sin(w->heading), s = fabs(s0) < 1e-15 ? 0.0 : s0; /* as above */
   h[0] = h[1] = h[2] = 0;
   if (!c->phi)
     return;
   for (size_t k = 0; k < c->n; k++) {
-    /* -(i n3 + n2 sin μ) dl = (i dy - sin μ dz) */
-    double complex E = c->wt[k] * cexp(K * (I * c->y[k] * s - c->z[k])) *
+    /* e^{K(i y sin μ - z)} (a real exponential in head and following seas)
+     * times -(i n3 + n2 sin μ) dl = (i dy - sin μ dz) */
+    double ez = c->wt[k] * exp(-K * c->z[k]), ph = K * c->y[k] * s;
+    double complex E = (s == 0 ? ez : ez * (cos(ph) + I * sin(ph))) *
                        (I * c->dy[k] - s * c->dz[k]);
     for (int q = 0; q < 3; q++)
       h[q] += E * c->phi[3 * k + q];
