@@ -276,11 +276,11 @@ static void project_angle(tds_pt P, double th0, double s0, double c0, tds_pt z0,
   }
 }
 
-/* Squared distance from p to the segment a-b. */
-static double seg_dist2(tds_pt p, tds_pt a, tds_pt b)
+/* Squared distance from p to the segment from a along (ey, ez), il2 =
+ * 1/(ey² + ez²) (0 for a point). */
+static double seg_dist2(tds_pt p, tds_pt a, double ey, double ez, double il2)
 {
-  double ey = b.y - a.y, ez = b.z - a.z, l2 = ey * ey + ez * ez;
-  double t = l2 > 0 ? ((p.y - a.y) * ey + (p.z - a.z) * ez) / l2 : 0;
+  double t = ((p.y - a.y) * ey + (p.z - a.z) * ez) * il2;
   if (t < 0)
     t = 0;
   if (t > 1)
@@ -424,6 +424,7 @@ struct tds_map_ws {
   double *s;     /* its cumulative arc length */
   tds_pt *P;     /* fitting points */
   size_t *seg;   /* input segment (index of its first point) holding each fitting point */
+  double *sq;    /* 3 p: each input segment's dy, dz, 1/length² (test curve) */
   double *u;     /* chord fractions of P */
   double *th;    /* angles */
   double *sn, *cs; /* sin θ_j, cos θ_j (kept in step with th by set_trig) */
@@ -524,6 +525,7 @@ tds_map_ws *tds_map_ws_new_slots(size_t max_points, size_t max_coeffs, size_t sl
   w->s = malloc(p * sizeof *w->s);
   w->P = malloc(p * sizeof *w->P);
   w->seg = malloc(p * sizeof *w->seg);
+  w->sq = malloc(3 * p * sizeof *w->sq);
   w->u = malloc(p * sizeof *w->u);
   w->th = malloc(p * sizeof *w->th);
   w->sn = malloc(p * sizeof *w->sn);
@@ -563,7 +565,7 @@ tds_map_ws *tds_map_ws_new_slots(size_t max_points, size_t max_coeffs, size_t sl
   w->b = malloc(m * sizeof *w->b);
   w->lwork = tds_la_lstsq_cm_lwork(m, nx, 1);
   w->work = malloc(w->lwork * sizeof *w->work);
-  if (!w->pts || !w->s || !w->P || !w->seg || !w->u || !w->th || !w->sn || !w->cs || !w->pr || !w->pi || !w->py || !w->pz || !w->qy || !w->qz || !w->dqy || !w->dqz || !w->thn || !w->lam || !w->mem || !w->mem_th || !w->mem_u ||
+  if (!w->pts || !w->s || !w->P || !w->seg || !w->sq || !w->u || !w->th || !w->sn || !w->cs || !w->pr || !w->pi || !w->py || !w->pz || !w->qy || !w->qz || !w->dqy || !w->dqz || !w->thn || !w->lam || !w->mem || !w->mem_th || !w->mem_u ||
       !w->C || !w->gth || !w->glam || !w->hx || !w->hg || !w->es || !w->ec || !w->ey || !w->ez ||
       !w->mye || !w->myo || !w->mze || !w->mzo ||
       !w->epr || !w->epi || !w->run || !w->rbox || !w->A || !w->b || !w->work) {
@@ -594,6 +596,7 @@ void tds_map_ws_free(tds_map_ws *w)
   free(w->pi);
   free(w->cs);
   free(w->thn);
+  free(w->sq);
   free(w->lam);
   free(w->mem);
   free(w->mem_th);
@@ -1276,6 +1279,11 @@ static int fit_once(tds_map_ws *w, const fitctx *fc, size_t nc, const tds_map_op
     if (j > 0 && j + 1 < N && w->qz[j] < zmin)
       zmin = w->qz[j];
   }
+  for (size_t s = 0; s + 1 < fc->nin; s++) { /* the input segments, once */
+    double ey = w->pts[s + 1].y - w->pts[s].y, ez = w->pts[s + 1].z - w->pts[s].z;
+    double l2 = ey * ey + ez * ez;
+    w->sq[3 * s] = ey, w->sq[3 * s + 1] = ez, w->sq[3 * s + 2] = l2 > 0 ? 1 / l2 : 0;
+  }
   for (size_t j = 0; j < Ih; j++) { /* at (θ_j + θ_j+1) / 2 */
     double sm = w->sn[j] + w->sn[j + 1], cm = w->cs[j] + w->cs[j + 1], nm = sqrt(sm * sm + cm * cm);
     w->es[j] = sm / nm, w->ec[j] = cm / nm;
@@ -1293,7 +1301,8 @@ static int fit_once(tds_map_ws *w, const fitctx *fc, size_t nc, const tds_map_op
       s1 = fc->nin - 2;
     double best = INFINITY;
     for (size_t s = s0; s <= s1; s++) {
-      double d = seg_dist2(q, w->pts[s], w->pts[s + 1]);
+      const double *g = w->sq + 3 * s;
+      double d = seg_dist2(q, w->pts[s], g[0], g[1], g[2]);
       if (d < best)
         best = d;
     }

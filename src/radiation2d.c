@@ -35,7 +35,7 @@ struct tds_rad2d_ws {
   double *work;                  /* 2 n_mp + 1 + NRHS */
   double *sym;                   /* n_an/2 * (n_mp + 7): one parity block */
   double *mc;                    /* n_an * 4 * 2 n_mp: multipole pieces of the last map */
-  int mc_valid;
+  int mc_valid;                  /* bit 1: even m built, bit 2: odd m (0: none) */
   size_t mc_q0, mc_nmp, mc_nc;
   double mc_a, mc_c[TDS_MAP_MAXC];
   unsigned mc_hits;              /* solves that reused mc since it was built */
@@ -570,8 +570,11 @@ static int gram_schmidt(tds_rad2d_ws *w, const double *R, size_t ld, size_t c0, 
  * the multipoles' potentials into w->phim, the source's and dipole's
  * into w->phi01. */
 static void build(tds_rad2d_ws *w, const tds_mapping *m, int hf, double k, size_t n_mp, double y_s,
-                  double yc, double zc, size_t q0)
+                  double yc, double zc, size_t q0, int par)
 {
+  /* par: the multipoles needed, 1 even m, 2 odd m, 3 both (a symmetric
+   * section's blocks are one parity each: the other's columns of aug and
+   * phim are then not written, and not read) */
   const size_t n = w->n_an, M = 2 * n_mp + 1, nm = 2 * n_mp, ncol = nm + 1, ld = ncol + NRHS;
   const size_t nc = m->nc, nmax = M + (nc ? nc - 1 : 0);
   const double a = m->a, ka = hf ? 1 : k * a;
@@ -579,8 +582,9 @@ static void build(tds_rad2d_ws *w, const tds_mapping *m, int hf, double k, size_
   /* The multipoles' pieces σ^{-m} and g_m depend on the map only: kept in
    * w->mc (Re σ^{-m}, Im σ^{-m}, Re g_m, Im g_m per point and m) and reused
    * while the same map comes back (frequency sweeps, FK after a solve). */
-  const int reuse = w->mc_valid && w->mc_q0 <= q0 && w->mc_nmp == n_mp && w->mc_a == a &&
-                    w->mc_nc == nc && memcmp(w->mc_c, m->c, nc * sizeof *m->c) == 0;
+  const int reuse = (w->mc_valid & par) == par && w->mc_q0 <= q0 && w->mc_nmp == n_mp &&
+                    w->mc_a == a && w->mc_nc == nc &&
+                    memcmp(w->mc_c, m->c, nc * sizeof *m->c) == 0;
   if (reuse)
     w->mc_hits++;
   if (!reuse) {
@@ -593,21 +597,40 @@ static void build(tds_rad2d_ws *w, const tds_mapping *m, int hf, double k, size_
       const double *qr = w->qr + q * w->np, *qi = w->qi + q * w->np;
       /* g_m = -σ^{-(m-1)}/(m-1) + Σ_k k c_k σ^{-(m+k)}/(m+k), m = 2..M */
       double *c4 = w->mc + q * 4 * nm, *gr = c4 + 2 * nm, *gi = c4 + 3 * nm;
-      for (size_t mm = 2; mm <= M; mm++) {
-        c4[mm - 2] = pr[mm];
-        c4[nm + mm - 2] = pi[mm];
-        gr[mm - 2] = -qr[mm - 1];
-        gi[mm - 2] = -qi[mm - 1];
-      }
-      for (size_t j = 1; j < nc; j++) {
-        const double bj = (double)j * m->c[j];
-        if (bj == 0)
-          continue;
-        axpy(M - 1, bj, qr + j + 2, gr);
-        axpy(M - 1, bj, qi + j + 2, gi);
+      if (par == 3) {
+        for (size_t mm = 2; mm <= M; mm++) {
+          c4[mm - 2] = pr[mm];
+          c4[nm + mm - 2] = pi[mm];
+          gr[mm - 2] = -qr[mm - 1];
+          gi[mm - 2] = -qi[mm - 1];
+        }
+        for (size_t j = 1; j < nc; j++) {
+          const double bj = (double)j * m->c[j];
+          if (bj == 0)
+            continue;
+          axpy(M - 1, bj, qr + j + 2, gr);
+          axpy(M - 1, bj, qi + j + 2, gi);
+        }
+      } else { /* one parity: m = m0, m0 + 2, ... */
+        const size_t m0 = par == 1 ? 2 : 3;
+        for (size_t mm = m0; mm <= M; mm += 2) {
+          c4[mm - 2] = pr[mm];
+          c4[nm + mm - 2] = pi[mm];
+          gr[mm - 2] = -qr[mm - 1];
+          gi[mm - 2] = -qi[mm - 1];
+        }
+        for (size_t j = 1; j < nc; j++) {
+          const double bj = (double)j * m->c[j];
+          if (bj == 0)
+            continue;
+          for (size_t mm = m0; mm <= M; mm += 2) {
+            gr[mm - 2] += bj * qr[mm + j];
+            gi[mm - 2] += bj * qi[mm + j];
+          }
+        }
       }
     }
-    w->mc_valid = 1;
+    w->mc_valid = par;
     w->mc_q0 = q0;
     w->mc_nmp = n_mp;
     w->mc_a = a;
@@ -619,13 +642,14 @@ static void build(tds_rad2d_ws *w, const tds_mapping *m, int hf, double k, size_
     const double *c4 = w->mc + q * 4 * nm, *Pr = c4, *Pi = c4 + nm, *Gr = c4 + 2 * nm,
                  *Gi = c4 + 3 * nm;
     double *row = w->aug + q * ld, *prow = w->phim + q * nm;
+    const size_t j0 = par == 2 ? 1 : 0, js = par == 3 ? 1 : 2; /* column j: m = j + 2 */
     if (hf)
-      for (size_t j = 0; j < nm; j++) { /* W = i g */
+      for (size_t j = j0; j < nm; j += js) { /* W = i g */
         prow[j] = -Gi[j];
         row[j] = sw * Gr[j];
       }
     else
-      for (size_t j = 0; j < nm; j++) { /* W = σ^{-m} + i K a g */
+      for (size_t j = j0; j < nm; j += js) { /* W = σ^{-m} + i K a g */
         prow[j] = Pr[j] - ka * Gi[j];
         row[j] = sw * (Pi[j] + ka * Gr[j]);
       }
@@ -707,26 +731,18 @@ static int is_symmetric(const tds_mapping *m, size_t n_an)
   return 1;
 }
 
-/* Reflect the upper half (q >= n/2) of contour and basis potentials. */
-static void reflect(tds_rad2d_ws *w, size_t n_mp, int hf)
+/* Reflect the upper half (q >= n/2) of the contour (the forces and the
+ * result use all angles; the basis potentials are only read on the upper
+ * half, where the symmetric route forms both halves' potentials). */
+static void reflect(tds_rad2d_ws *w)
 {
-  const size_t n = w->n_an, h = n / 2, nm = 2 * n_mp;
+  const size_t n = w->n_an, h = n / 2;
   for (size_t q = h; q < n; q++) {
     size_t r = n - 1 - q;
     w->y[r] = -w->y[q];
     w->z[r] = w->z[q];
     w->dy[r] = w->dy[q];
     w->dz[r] = -w->dz[q];
-    const double *src = w->phim + q * nm;
-    double *dst = w->phim + r * nm;
-    for (size_t j = 0; j < nm; j++) /* column j is m = j + 2: even m even in θ */
-      dst[j] = (j % 2 == 0) ? src[j] : -src[j];
-    if (hf)
-      w->phi01[2 * r] = w->phi01[2 * r + 1] = 0;
-    else {
-      w->phi01[2 * r] = w->phi01[2 * q];
-      w->phi01[2 * r + 1] = -w->phi01[2 * q + 1];
-    }
   }
 }
 
@@ -780,8 +796,12 @@ static int solve_block(tds_rad2d_ws *w, size_t n_mp, int par, int with_const, in
       P = b / nv;
     }
     double s2 = 0;
-    for (size_t i = nb; i < h; i++)
-      s2 += norm2(S[i * ld + cr] - P * e[i]);
+    if (hf) /* no wave column: e is not formed */
+      for (size_t i = nb; i < h; i++)
+        s2 += S[i * ld + cr] * S[i * ld + cr];
+    else
+      for (size_t i = nb; i < h; i++)
+        s2 += norm2(S[i * ld + cr] - P * e[i]);
     Pc[r] = P;
     res2[r] = 2 * s2;
     int kk = modes[r];
@@ -1005,7 +1025,7 @@ static int solve_symmetric(tds_rad2d_ws *w, size_t n_mp, int hf, double ka, doub
   /* (resid of roll: that of roll about (0, z_c)) */
   /* The normal-equation route once the same map has come back twice (a
    * frequency sweep: its store then pays off); the QR route otherwise. */
-  int ne = !hf && w->sweep_ne && w->mc_hits >= 2;
+  int ne = !hf && w->sweep_ne && w->mc_hits >= 2 && w->mc_valid == 3; /* ne_prepare: both */
   if (ne && !(w->ne_valid && w->ne_zc == zc))
     ne_prepare(w, n_mp, zc);
   const int th[1] = {5}, mh[1] = {1};
@@ -1088,13 +1108,17 @@ int tds_rad2d_solve(tds_rad2d_ws *w, const tds_mapping *m, double omega,
   double complex pm[3][TDS_RAD2D_MAXCOL]; /* multipole + constant coefficients per mode */
   if (sym) {
     y_s = 0;
-    build(w, m, hf, k, n_mp, 0.0, 0.0, zc, n / 2);
-    reflect(w, n_mp, hf);
+    /* the blocks solve_symmetric will solve: even m for heave (also for
+     * roll about yc != 0), odd m for sway and roll */
+    const int ev = (want & TDS_RAD2D_HEAVE) || ((want & TDS_RAD2D_ROLL) && yc != 0),
+              od = (want & (TDS_RAD2D_SWAY | TDS_RAD2D_ROLL)) != 0;
+    build(w, m, hf, k, n_mp, 0.0, 0.0, zc, n / 2, (ev ? 1 : 0) | (od ? 2 : 0));
+    reflect(w);
     if ((st = solve_symmetric(w, n_mp, hf, ka, yc, zc, want, P0, P1, pm, res2, rhs2, err)))
       return st;
     goto forces;
   }
-  build(w, m, hf, k, n_mp, y_s, yc, zc, 0);
+  build(w, m, hf, k, n_mp, y_s, yc, zc, 0, 3);
 
   /* Spread of each right-hand side about its mean (for resid). */
   for (int kk = 0; kk < 3; kk++) {
@@ -1150,11 +1174,16 @@ forces:
           w->phi[kk * n + q] = w->phi[kk * n + qm] = 0;
           continue;
         }
+        /* heave has the even multipoles only, sway the odd, roll the odd
+         * and, about yc != 0, heave's (the others' coefficients are 0, and
+         * their columns of phim not built) */
         double er = 0, ei = 0, or = 0, oi = 0;
-        for (size_t j = 0; j + 1 < nm; j += 2) {
-          er += creal(pm[kk][j]) * prow[j], ei += cimag(pm[kk][j]) * prow[j];
-          or += creal(pm[kk][j + 1]) * prow[j + 1], oi += cimag(pm[kk][j + 1]) * prow[j + 1];
-        }
+        if (kk == 1 || (kk == 2 && yc != 0))
+          for (size_t j = 0; j + 1 < nm; j += 2)
+            er += creal(pm[kk][j]) * prow[j], ei += cimag(pm[kk][j]) * prow[j];
+        if (kk != 1)
+          for (size_t j = 0; j + 1 < nm; j += 2)
+            or += creal(pm[kk][j + 1]) * prow[j + 1], oi += cimag(pm[kk][j + 1]) * prow[j + 1];
         double complex ev = P0[kk] * w->phi01[2 * q] + er + I * ei;
         double complex od = P1[kk] * w->phi01[2 * q + 1] + or + I * oi;
         w->phi[kk * n + q] = ev + od;

@@ -1232,9 +1232,10 @@ static size_t clean(tds_pt *p, size_t n, double tol, int closed)
         p[m - 1] = q;
       continue;
     }
+    size_t m0 = m;
     while (m >= 2 && backtrack(p[m - 2], p[m - 1], q, tol))
       m--;
-    if (m >= 1 && dist2(q, p[m - 1]) <= t2) {
+    if (m != m0 && m >= 1 && dist2(q, p[m - 1]) <= t2) { /* (same p[m-1]: tested above) */
       if (last && m >= 2)
         p[m - 1] = q;
       continue;
