@@ -69,6 +69,8 @@ int check_true(const char *id, int cond, const char *fmt, ...)
 int check_status(const char *id, int status, int expected, const char *msg, const char *substr)
 {
   char buf[512];
+  if (status == 0) /* success sets no message: the caller's buffer may be unset */
+    msg = NULL;
   int ok = status == expected && (!substr || (msg && strstr(msg, substr)));
   snprintf(buf, sizeof buf, "status %d (expected %d)%s%s%s%s", status, expected,
            msg ? ", message \"" : "", msg ? msg : "", msg ? "\"" : "",
