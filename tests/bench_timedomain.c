@@ -20,6 +20,8 @@
 #include "radiation2d.h"
 #include "timedomain.h"
 #include "wetted.h"
+#include "excitation.h"
+#include "sechydro.h"
 
 static double now(void)
 {
@@ -89,67 +91,111 @@ int main(void)
     printf("%s\n", k != 2 && us > 1000 ? " (goal 1000 us)" : "");
     tds_td_free(td);
   }
-  /* the rooms at one attitude (heave 5 mm, pitch 1 deg) */
-  double xi[6] = {0, 0, 0.005, 0, TDS_DEG, 0};
-  tds_wetted_ws *ww = tds_wetted_ws_new(h);
-  const tds_section *hydro;
-  int reps = 400;
-  double t_wet = INFINITY, t_hyd = INFINITY;
+  /* The rooms along the default run's own attitudes (exact restoring,
+   * lagged, 300 steps recorded): the wetted sections, the hydrostatics,
+   * each section's mapping warm-started from its previous step (as
+   * tds_td: tolerance 1e-3 rad, no validation), its 2D solve at ω_e (all
+   * three modes, and heave alone as a heave-pitch run asks), and its
+   * Froude–Krylov integral; CPU time of this process, best of 3. */
+  const int nrec = 300;
+  double(*X)[6] = malloc((size_t)nrec * sizeof *X);
+  {
+    tds_td_opts od = o;
+    od.restoring = TDS_TD_EXACT, od.coupling = TDS_TD_LAGGED, od.free_surface = TDS_TD_CALM;
+    od.threads = 1, od.update_every = 1;
+    tds_td *td;
+    if (!X || tds_td_new(h, &od, NULL, NULL, &td, &e)) {
+      printf("bench_timedomain: %s\n", X ? e.msg : "out of memory");
+      return 1;
+    }
+    for (int i = 0; i < nrec; i++) {
+      tds_td_step(td, NULL, &e);
+      for (int j = 0; j < 6; j++)
+        X[i][j] = tds_td_state(td)->x[j];
+    }
+    tds_td_free(td);
+  }
+  tds_wetted_ws *ww; /* as the time domain's: end rings as end sections */
+  if (tds_sechydro_wetted_ws(h, &ww, &e)) {
+    printf("bench_timedomain: %s\n", e.msg);
+    return 1;
+  }
   tds_hydro_ws *hw = tds_hydro_ws_new(h);
   tds_hydro hs;
-  for (int rep = 0; rep < 3; rep++) { /* best of 3 */
+  const tds_section *hydro, *secs;
+  const tds_wetted_info *winfo;
+  double t_wet = INFINITY, t_hyd = INFINITY;
+  for (int rep = 0; rep < 3; rep++) {
     double t0 = cpu();
-    for (int i = 0; i < reps; i++)
-      tds_wetted_sections(ww, xi, NULL, 0, NULL, &hydro, NULL, &e);
+    for (int i = 0; i < nrec; i++)
+      tds_wetted_sections(ww, X[i], NULL, 0, NULL, &hydro, NULL, &e);
     double t1 = cpu();
-    for (int i = 0; i < reps; i++)
-      tds_hydro_compute_ws(hw, xi, &hs);
+    for (int i = 0; i < nrec; i++)
+      tds_hydro_compute_ws(hw, X[i], &hs);
     double t2 = cpu();
-    t_wet = fmin(t_wet, (t1 - t0) / reps * 1e6), t_hyd = fmin(t_hyd, (t2 - t1) / reps * 1e6);
+    t_wet = fmin(t_wet, (t1 - t0) / nrec * 1e6), t_hyd = fmin(t_hyd, (t2 - t1) / nrec * 1e6);
   }
-  /* mapping and 2D solve per section as in the time loop: 20 small
-   * attitude steps, each section warm-started from its own last fit
-   * (tds_map_multi_warm, tolerance 1e-4 as tds_td), then solved at ω_e */
   tds_map_opts mo;
   tds_map_opts_default(&mo);
   mo.validate = 0;
-  mo.tol = 1e-4;
+  mo.tol = 1e-3;
   tds_map_ws *mw = tds_map_ws_new(512, mo.n);
   tds_rad2d_ws *rw = tds_rad2d_ws_new(0, 0);
-  tds_rad2d_params rp;
+  tds_rad2d_ws_sweep(rw, 0);
+  tds_rad2d_params rp, rh;
   tds_rad2d_params_default(&rp);
+  rh = rp;
+  rh.modes = TDS_RAD2D_HEAVE;
   size_t ns = tds_hull_nsections(h);
   tds_mapping *maps = calloc(ns, sizeof *maps);
   tds_map_warm **st = calloc(ns, sizeof *st);
   int *ok = calloc(ns, sizeof *ok);
   for (size_t i = 0; i < ns; i++)
     st[i] = tds_map_warm_new(512);
-  size_t nwet = 0, nsolve = 0;
-  double t_map = 0, t_rad = 0;
+  size_t nwet = 0;
+  long its = 0;
+  double t_map = 0, t_rad = 0, t_radh = 0, t_fk = 0;
   tds_rad2d_result rr;
-  for (int r = 0; r <= 60; r++) { /* three passes over 20 steps up and down */
-    int q = r % 40 <= 20 ? r % 40 : 40 - r % 40;
-    double xr[6] = {0, 0, 0.005 + 0.0002 * q, 0, (1 + 0.02 * q) * TDS_DEG, 0};
-    tds_wetted_sections(ww, xr, NULL, 0, NULL, &hydro, NULL, &e);
+  tds_wave wv;
+  tds_wave_init(&wv, 1.0, w0, TDS_PI, U, g, &e);
+  double complex fk[3];
+  for (int r = 0; r < nrec; r++) {
+    tds_wetted_sections(ww, X[r], NULL, 0, &secs, &hydro, &winfo, &e);
     double ta = cpu();
-    for (size_t i = 0; i < ns; i++)
-      if (hydro[i].n >= 3 && !(hydro[i].flags & TDS_SEC_DRY)) {
-        ok[i] = tds_map_multi_warm(hydro[i].p, hydro[i].n, &mo, ok[i] ? &maps[i] : NULL, st[i], mw,
-                                   &maps[i], &e) == TDS_OK;
-        nwet += r > 0 && ok[i];
-      }
+    for (size_t i = 0; i < ns; i++) {
+      int was = ok[i];
+      ok[i] = hydro[i].n >= 3 && !(hydro[i].flags & TDS_SEC_DRY) &&
+              tds_map_multi_warm(hydro[i].p, hydro[i].n, &mo, was ? &maps[i] : NULL, st[i], mw,
+                                 &maps[i], &e) == TDS_OK;
+      if (r > 0 && ok[i])
+        nwet++, its += maps[i].iterations;
+    }
     double tb = cpu();
     for (size_t i = 0; i < ns; i++)
       if (ok[i])
-        tds_rad2d_solve(rw, &maps[i], we, &rp, &rr, &e), nsolve += r > 0;
+        tds_rad2d_solve(rw, &maps[i], we, &rp, &rr, &e);
     double tc = cpu();
+    for (size_t i = 0; i < ns; i++)
+      if (ok[i])
+        tds_rad2d_solve(rw, &maps[i], we, &rh, &rr, &e);
+    double td = cpu();
+    for (size_t i = 0; i < ns; i++)
+      if (ok[i])
+        tds_exc_fk_contour(&wv, winfo[i].x1, secs[i].p, secs[i].n, 0, 0, fk);
+    double te = cpu();
     if (r > 0) /* step 0: cold starts */
-      t_map += tb - ta, t_rad += tc - tb;
+      t_map += tb - ta, t_rad += tc - tb, t_radh += td - tc, t_fk += te - td;
   }
-  t_map *= 1e6 / (double)nwet, t_rad *= 1e6 / (double)nsolve;
-  printf("rooms at one attitude: wetted sections %.1f us (all %zu), hydrostatics %.1f us; per "
-         "section: warm mapping %.1f us + 2D solve %.1f us = %.1f us (goal 40 us)\n",
-         t_wet, ns, t_hyd, t_map, t_rad, t_map + t_rad);
+  double q = 1e6 / (double)nwet;
+  t_map *= q, t_rad *= q, t_radh *= q, t_fk *= q;
+  printf("rooms along the run (%d steps): wetted sections %.1f us (all %zu), hydrostatics %.1f us; "
+         "per section: warm mapping %.1f us (%.2f iterations), 2D solve %.1f us all modes, "
+         "%.1f us heave alone, Froude-Krylov %.1f us\n",
+         nrec, t_wet, ns, t_hyd, t_map, (double)its / (double)nwet, t_rad, t_radh, t_fk);
+  printf("per section, warm mapping + 2D solve: %.1f us all modes, %.1f us heave alone "
+         "(goal 40 us)\n",
+         t_map + t_rad, t_map + t_radh);
+  free(X);
   for (size_t i = 0; i < ns; i++)
     tds_map_warm_free(st[i]);
   free(st);
