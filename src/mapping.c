@@ -689,6 +689,34 @@ static void set_trig(tds_map_ws *w, size_t N)
   }
 }
 
+/* A mirror-symmetric contour (w->sym) has the antisymmetric fixed point
+ * θ_{N-1-j} = -θ_j.  The line-length update keeps it only to rounding (the
+ * chord fractions are summed from one end), and below the iteration's
+ * tolerance nothing damps the asymmetric part again: over a time loop's
+ * warm starts it grew to ~1e-9 in the even coefficients, enough to push a
+ * symmetric section off radiation2d's parity route (half the cost).  So
+ * the angles are made antisymmetric after every update, with their sines
+ * and cosines (sin odd, cos even in θ): set_trig_sym, rotate_trig_sym. */
+/* New angles made antisymmetric when the fit is (see above), with
+ * their sines and cosines: for a symmetric fit only the first half's are
+ * evaluated (sin odd, cos even in θ). */
+static void set_trig_sym(tds_map_ws *w, size_t N)
+{
+  if (!w->sym) {
+    set_trig(w, N);
+    return;
+  }
+  for (size_t j = 0, k = N - 1; j < k; j++, k--) {
+    double t = 0.5 * (w->th[j] - w->th[k]), sn = sin(t), cs = cos(t);
+    w->th[j] = t, w->th[k] = -t;
+    w->sn[j] = sn, w->sn[k] = -sn;
+    w->cs[j] = cs, w->cs[k] = cs;
+  }
+  if (N % 2) {
+    w->th[N / 2] = 0, w->sn[N / 2] = 0, w->cs[N / 2] = 1;
+  }
+}
+
 /* sin, cos of the new interior θ_j = old + δ_j from those of the old ones by the addition formulas, with
  * the Taylor series of sin δ, cos δ for |δ| < 0.05 (truncation < 1e-16;
  * cheaper than sincos in the iteration, where the steps are small). */
@@ -710,29 +738,35 @@ static void rotate_trig(tds_map_ws *w, size_t N, const double *thold)
   }
 }
 
-/* A mirror-symmetric contour (w->sym) has the antisymmetric fixed point
- * θ_{N-1-j} = -θ_j.  The line-length update keeps it only to rounding (the
- * chord fractions are summed from one end), and below the iteration's
- * tolerance nothing damps the asymmetric part again: over a time loop's
- * warm starts it grew to ~1e-9 in the even coefficients, enough to push a
- * symmetric section off radiation2d's parity route (half the cost).  So
- * the angles are made antisymmetric after every update, with their sines
- * and cosines (sin odd, cos even in θ). */
-static void symmetrise(tds_map_ws *w, size_t N)
+/* rotate_trig made antisymmetric, for a symmetric fit in one half-pass:
+ * the angles averaged into antisymmetry first, the first half's sines and
+ * cosines rotated, the second half's mirrored. */
+static void rotate_trig_sym(tds_map_ws *w, size_t N, const double *thold)
 {
-  if (!w->sym)
+  if (!w->sym) {
+    rotate_trig(w, N, thold);
     return;
-  for (size_t j = 0, k = N - 1; j < k; j++, k--) {
-    double t = 0.5 * (w->th[j] - w->th[k]);
-    double s = 0.5 * (w->sn[j] - w->sn[k]), c = 0.5 * (w->cs[j] + w->cs[k]);
+  }
+  for (size_t j = 1, k = N - 2; j < k; j++, k--) {
+    double t = 0.5 * (w->th[j] - w->th[k]), d = t - thold[j - 1], sn, cs;
     w->th[j] = t, w->th[k] = -t;
-    w->sn[j] = s, w->sn[k] = -s;
-    w->cs[j] = c, w->cs[k] = c;
+    if (fabs(d) < 0.05) {
+      double d2 = d * d;
+      double sd = d * (1 - d2 * (1.0 / 6) * (1 - d2 * (1.0 / 20) * (1 - d2 * (1.0 / 42))));
+      double cd = 1 - d2 * 0.5 * (1 - d2 * (1.0 / 12) * (1 - d2 * (1.0 / 30) * (1 - d2 * (1.0 / 56))));
+      sn = w->sn[j] * cd + w->cs[j] * sd;
+      cs = w->cs[j] * cd - w->sn[j] * sd;
+    } else {
+      sn = sin(t), cs = cos(t);
+    }
+    w->sn[j] = sn, w->sn[k] = -sn;
+    w->cs[j] = cs, w->cs[k] = cs;
   }
   if (N % 2) {
     w->th[N / 2] = 0, w->sn[N / 2] = 0, w->cs[N / 2] = 1;
   }
 }
+
 
 /* Powers w_j^m, m = 0 .. M, of w_j = sin θ_j + i cos θ_j, stored by m
  * (inner loops run over the points, independent and contiguous). */
@@ -1000,8 +1034,7 @@ static void start_angles(tds_map_ws *w, size_t N, const double *x, size_t nc)
   } else {
     angles_from_table(w->glam, w->gth, G, w->u, N, w->th);
   }
-  set_trig(w, N);
-  symmetrise(w, N);
+  set_trig_sym(w, N);
 }
 
 /* The line-length update F(θ) into w->thn: map the angles with x, take the
@@ -1172,8 +1205,7 @@ static int iterate(tds_map_ws *w, size_t N, size_t nc, const double *fixed, size
     }
     for (size_t j = 0; j < ni; j++)
       w->th[j + 1] = w->thn[j + 1];
-    rotate_trig(w, N, hx); /* hx holds the old interior angles */
-    symmetrise(w, N);
+    rotate_trig_sym(w, N, hx); /* hx holds the old interior angles */
     hist++;
   }
   return FIT_NOCONV;
@@ -1216,8 +1248,7 @@ static int fit_once(tds_map_ws *w, const fitctx *fc, size_t nc, const tds_map_op
     snc = w->maxc;
   if (use_mem) { /* the warm mapping's own angles, at the new chord fractions */
     angles_from_table(w->hit_u, w->hit_th, w->hit_N, w->u, N, w->th);
-    set_trig(w, N);
-    symmetrise(w, N);
+    set_trig_sym(w, N);
   } else {
     start_angles(w, N, sx, snc);
     /* the start map's own line-length angles (cheap: no least squares) */
