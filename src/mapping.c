@@ -477,7 +477,13 @@ struct tds_map_warm {
   size_t maxp, N, nc;
   double a, c[TDS_MAP_MAXC];
   double *th, *u;
+  size_t keep_nc;    /* the last fit fell back to keep_nc coefficients (0: it did not) */
+  unsigned keep_age; /* calls since, that kept them */
 };
+
+/* Calls a state keeps a fallback's coefficient count for before the
+ * requested count is tried again (see map_multi). */
+enum { KEEP_CALLS = 1 };
 
 tds_map_warm *tds_map_warm_new(size_t max_points)
 {
@@ -1754,8 +1760,40 @@ static int map_multi(const tds_pt *p, size_t n, const tds_map_opts *opts, const 
       w->hit_N = w->mem[w->hit].N;
     }
   }
+  /* A contour whose last full fit converged to a rejected shape (a
+   * critical point in the fluid, a crossing, a wiggle between the offsets)
+   * and fell back to fewer coefficients keeps them, warm, for the next
+   * KEEP_CALLS call(s) before the requested count is tried again: in a
+   * time loop the shape rejected at one step is mostly rejected at the
+   * next, and each rejection costs the fallbacks' cold fits, ten fits'
+   * work (the Series 60's bow section at L/100: 40 % of the mapping time;
+   * keeping for one call takes it to a third and moves the RAOs by < 1e-6,
+   * for ten calls to a fifth but by 0.1 %: the sections near the
+   * validity limit of the full fit go back to it as soon as they can).  A
+   * fit that did not converge is tried again at the next call (the
+   * tolerance, not the shape, may be what failed). */
+  if (state && use_mem && state->keep_nc && state->keep_nc == warm->nc && state->keep_nc < nc &&
+      state->keep_age < KEEP_CALLS) {
+    tds_mapping t;
+    if (fit_once(w, &fc, state->keep_nc, opts, sx, snc, 1, &t) == FIT_OK) {
+      unsigned age = state->keep_age + 1;
+      remember(w, N, &t);
+      state->keep_nc = t.nc, state->keep_age = age;
+      *m = t;
+      m->requested = TDS_MAP_MULTI;
+      m->requested_nc = nc;
+      m->fallback = TDS_MAP_FB_FEWER;
+      note_set(m, "kept n = %zu of the last fit (n = %zu failed there; tried again after %d)",
+               t.nc, nc, (int)KEEP_CALLS);
+      return TDS_OK;
+    }
+  }
   int r = fit_once(w, &fc, nc, opts, sx, snc, use_mem, m);
-  if (r != FIT_OK && use_warm && lst == TDS_OK) { /* warm start failed: a cold one */
+  /* a warm start that failed: a cold one, unless the fit converged to a
+   * shape that is rejected (a critical point, a crossing, the test curve):
+   * the iteration's fixed point does not depend on where it starts */
+  if (r != FIT_OK && r != FIT_CRIT && r != FIT_CROSS && r != FIT_TEST && use_warm &&
+      lst == TDS_OK) {
     int its = m->iterations;
     mapping_to_x(&lewis, sx, &snc);
     r = fit_once(w, &fc, nc, opts, sx, snc, 0, m);
@@ -1765,6 +1803,8 @@ static int map_multi(const tds_pt *p, size_t n, const tds_map_opts *opts, const 
   m->requested_nc = nc;
   if (r == FIT_OK) {
     remember(w, N, m);
+    if (state)
+      state->keep_nc = 0, state->keep_age = 0;
     return TDS_OK;
   }
   int first = r;
@@ -1783,6 +1823,9 @@ static int map_multi(const tds_pt *p, size_t n, const tds_map_opts *opts, const 
     int r2 = fit_once(w, &fc, n2, opts, sx, snc, 0, &t);
     if (r2 == FIT_OK) {
       remember(w, N, &t);
+      if (state) /* kept only after a rejected shape (not a slow iteration: a tolerance matter) */
+        state->keep_nc = (first == FIT_CRIT || first == FIT_CROSS || first == FIT_TEST) ? n2 : 0,
+        state->keep_age = 0;
       *m = t;
       m->requested = TDS_MAP_MULTI;
       m->requested_nc = nc;

@@ -954,6 +954,65 @@ static void test_errors(tds_map_ws *w)
   }
   check_true("mapping-fb-300", good == TRIES, "random sections: %d of %d mapped, finite, conformal",
              good, TRIES);
+  /* a warm state keeps a fallback's coefficient count for the next call,
+   * then tries the requested count again: the first random section whose
+   * 14-term fit is rejected, mapped 5 times in a row from its own fit
+   * (fall back, keep, fall back, keep, fall back) */
+  seed = 99;
+  int found = 0;
+  for (int t = 0; t < 400 && !found; t++) {
+    double amp[6], ph[6], hb, dr;
+    for (int k = 0; k < 6; k++) {
+      seed = seed * 1103515245u + 12345u;
+      amp[k] = ((double)(seed >> 8) / 16777216.0) * 0.25 / (1 + k);
+      seed = seed * 1103515245u + 12345u;
+      ph[k] = ((double)(seed >> 8) / 16777216.0) * 2 * TDS_PI;
+    }
+    seed = seed * 1103515245u + 12345u;
+    hb = exp(3 * ((double)(seed >> 8) / 16777216.0 - 0.5));
+    seed = seed * 1103515245u + 12345u;
+    dr = 0.3 + 2 * ((double)(seed >> 8) / 16777216.0);
+    n = 0;
+    for (int i = 0; i <= 40; i++) {
+      double f = -TDS_PI / 2 + TDS_PI * i / 40, r = 1;
+      for (int k = 0; k < 6; k++)
+        r += amp[k] * sin((k + 1) * (f + TDS_PI / 2) + ph[k]) * cos(f);
+      q[n++] = (tds_pt){dr * hb * r * sin(f), dr * r * cos(f)};
+    }
+    q[0].z = q[n - 1].z = 0;
+    if (tds_section_validate(q, n, 1e-9, &e) != TDS_OK)
+      continue;
+    if (tds_map_multi(q, n, &o, NULL, w, &m, &e) != TDS_OK || !(m.fallback & TDS_MAP_FB_FEWER) ||
+        m.method != TDS_MAP_MULTI)
+      continue;
+    found = 1;
+    tds_map_warm *stt = tds_map_warm_new(MAXP);
+    tds_mapping mw;
+    int kept = 0, retried = 0, its = 0, same = 1;
+    size_t nk = 0;
+    for (int call = 0; call < 5; call++) {
+      st = tds_map_multi_warm(q, n, &o, call ? &mw : NULL, stt, w, &mw, &e);
+      if (st != TDS_OK)
+        break;
+      if (call == 0)
+        nk = mw.nc;
+      else if (call % 2) {
+        kept += strstr(mw.note, "kept n =") != NULL && mw.nc == nk && (mw.fallback & TDS_MAP_FB_FEWER);
+        its += mw.iterations;
+        same = same && fabs(mw.a - m.a) <= 1e-6 * m.a;
+      } else {
+        retried += strstr(mw.note, "failed") != NULL && mw.nc == nk;
+      }
+    }
+    check_true("mapping-fb-400", kept == 2 && same,
+               "a rejected 14-term fit (n = %zu kept): the next warm call keeps n = %zu (%d of 2), "
+               "the same map, %.1f iterations",
+               nk, nk, kept, its / 2.0);
+    check_true("mapping-fb-410", retried == 2,
+               "the call after a kept one tries n = 14 again (and falls back again: %d of 2)", retried);
+    tds_map_warm_free(stt);
+  }
+  check_true("mapping-fb-420", found, "a random section whose 14-term fit is rejected exists");
 }
 
 int main(void)
