@@ -87,7 +87,8 @@ int tds_sechydro_eval(tds_rad2d_ws *rws, double complex *phi, const tds_mapping 
   tds_rad2d_params_default(&rp);
   rp.rho = o->rho;
   rp.g = o->g;
-  rp.modes = o->modes;
+  /* a turned contour mixes sway and heave back into the global frame: all */
+  rp.modes = in->alpha != 0 ? 0 : o->modes;
   /* roll centre in the local frame */
   rp.yc = in->ym + c * (in->yG - in->ym) + s * (in->zG - in->zm);
   rp.zc = -s * (in->yG - in->ym) + c * (in->zG - in->zm);
