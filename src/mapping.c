@@ -1287,24 +1287,37 @@ static int fit_once(tds_map_ws *w, const fitctx *fc, size_t nc, const tds_map_op
   w->half = w->sym; /* x: the (symmetric) least-squares solution */
   if (!conv) /* the last step moved the angles after the solve: bring the powers in step */
     powers(w, N, nc);
-  map_points(w, N, x, nc, conv ? MAP_DERIV : MAP_POINTS | MAP_DERIV); /* half: on Nh */
+  /* (the derivatives only for the projection of the full diagnostics) */
+  const int what = (conv ? 0 : MAP_POINTS) | (o->lean ? 0 : MAP_DERIV);
+  if (what)
+    map_points(w, N, x, nc, what); /* half: on Nh */
   m->a = x[0];
   for (size_t k = 0; k < nc; k++)
     m->c[k] = x[k + 1] / x[0];
   /* diagnostics: x is the least-squares solution at the current angles */
   double ss = 0, mx = 0;
-  for (size_t j = 0; j < Nh; j++) {
-    tds_pt z0 = {w->qy[j], w->qz[j]}, d0 = {w->dqy[j], w->dqz[j]};
-    project_angle(w->P[j], w->th[j], w->sn[j], w->cs[j], z0, d0, &w->es[j], &w->ec[j]);
-  }
-  eval_many(x, nc, Nh, w->es, w->ec, w->ey, w->ez, w->epr, w->epi);
-  for (size_t j = 0; j < N; j++) {
-    size_t k = j < Nh ? j : N - 1 - j; /* a mirrored point: the mirror of k's foot */
-    double qy = j < Nh ? w->ey[k] : y2 - w->ey[k];
-    double ey = w->P[j].y - qy, ez = w->P[j].z - w->ez[k], d = sqrt(ey * ey + ez * ez);
-    ss += d * d;
-    if (d > mx)
-      mx = d;
+  if (o->lean) { /* at the fitting angles: the mapped points qy, qz (all N) */
+    for (size_t j = 0; j < N; j++) {
+      double ey = w->P[j].y - w->qy[j], ez = w->P[j].z - w->qz[j], d2 = ey * ey + ez * ez;
+      ss += d2;
+      if (d2 > mx)
+        mx = d2;
+    }
+    mx = sqrt(mx);
+  } else {
+    for (size_t j = 0; j < Nh; j++) {
+      tds_pt z0 = {w->qy[j], w->qz[j]}, d0 = {w->dqy[j], w->dqz[j]};
+      project_angle(w->P[j], w->th[j], w->sn[j], w->cs[j], z0, d0, &w->es[j], &w->ec[j]);
+    }
+    eval_many(x, nc, Nh, w->es, w->ec, w->ey, w->ez, w->epr, w->epi);
+    for (size_t j = 0; j < N; j++) {
+      size_t k = j < Nh ? j : N - 1 - j; /* a mirrored point: the mirror of k's foot */
+      double qy = j < Nh ? w->ey[k] : y2 - w->ey[k];
+      double ey = w->P[j].y - qy, ez = w->P[j].z - w->ez[k], d = sqrt(ey * ey + ez * ez);
+      ss += d * d;
+      if (d > mx)
+        mx = d;
+    }
   }
   m->rms = sqrt(ss / (double)N);
   m->maxdev = mx;

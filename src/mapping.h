@@ -124,6 +124,9 @@ typedef struct {
                         star-shaped contours, else O(n²)); 0: trust the caller */
   int qr;            /* 1: every least-squares solve by QR (dgels); 0: normal equations
                         (Toeplitz Gram matrix, Levinson) unless ill-conditioned (default) */
+  int lean;          /* 1: rms and maxdev from each fitting point to the curve at its own
+                        angle (an upper bound of the distance to the curve, no projection:
+                        cheaper; the time domain's setting); 0: to its foot (default) */
 } tds_map_opts;
 
 void tds_map_opts_default(tds_map_opts *o);

@@ -757,6 +757,19 @@ static void test_series60(tds_map_ws *w)
       snprintf(id, sizeof id, "mapping-s60-%d%02d", heel ? 2 : 1, 10 * k + 2);
       check_true(id, rms[3] < lrms, "section %d heel %d: multi (n = 14) fits better than Lewis",
                  secs[k], heel ? 20 : 0);
+      { /* lean diagnostics: the same map, rms at the fitting angles an upper bound */
+        tds_mapping ml;
+        tds_map_opts ol = o;
+        ol.lean = 1;
+        int sl = tds_map_multi(p, n, &ol, NULL, w, &ml, &e);
+        snprintf(id, sizeof id, "mapping-s60-%d%02d", heel ? 2 : 1, 10 * k + 3);
+        check_true(id,
+                   sl == TDS_OK && ml.nc == m.nc && ml.a == m.a &&
+                       max_coeff_diff(&m, &ml) == 0 && ml.rms >= m.rms && ml.rms < 3 * m.rms &&
+                       ml.maxdev >= 0.999 * m.maxdev,
+                   "section %d heel %d, lean: the same map, rms %.2e >= %.2e (at the feet)",
+                   secs[k], heel ? 20 : 0, ml.rms, m.rms);
+      }
       if (heel == 0 && k == 2) /* section 20 (σ ~ 0.38 < σ_min): Lewis clamped */
         check_true("mapping-s60-150", (l.fallback & TDS_MAP_FB_CLAMPED) != 0,
                    "section 20 upright: Lewis sigma clamped (%s)", l.note);
