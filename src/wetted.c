@@ -49,8 +49,6 @@ struct tds_wetted_ws {
   double *D;                /* N'.x' of each vertex */
   unsigned char *side;      /* 1: vertex on the + side of the current plane */
   unsigned *tvisit, tstamp;
-  unsigned char *tcode; /* side bits of each triangle of the planes' candidate groups
-                           (the walk reads one byte a triangle, not six words) */
   int *cand;
   /* ring bands (hull room layout): rings of ng vertices, band r between
    * rings r and r+1, quads split along (r,k)-(r+1,k+1) */
@@ -313,11 +311,10 @@ int tds_wetted_ws_create(const tds_wetted_geom *g, tds_wetted_ws **out, tds_erro
   w->D = malloc(w->nvert * sizeof *w->D);
   w->side = calloc(w->nvert, 1);
   w->tvisit = calloc(w->ntri, sizeof *w->tvisit);
-  w->tcode = calloc(w->ntri, sizeof *w->tcode);
   w->sec = calloc(w->nsec, sizeof *w->sec);
   w->hyd = calloc(w->nsec, sizeof *w->hyd);
   w->info = calloc(w->nsec, sizeof *w->info);
-  if (!w->xsec || !w->nb || !w->ttype || !w->D || !w->side || !w->tvisit || !w->tcode || !w->sec || !w->hyd || !w->info) {
+  if (!w->xsec || !w->nb || !w->ttype || !w->D || !w->side || !w->tvisit || !w->sec || !w->hyd || !w->info) {
     tds_error_set(err, rc, "wetted: out of memory");
     goto fail;
   }
@@ -491,7 +488,6 @@ void tds_wetted_ws_free(tds_wetted_ws *w)
   free(w->D);
   free(w->side);
   free(w->tvisit);
-  free(w->tcode);
   free(w->cand);
   free(w->rbox);
   free(w->diag);
@@ -664,7 +660,7 @@ static int walk(tds_wetted_ws *w, int t0, double c)
   size_t steps = 0;
   do {
     w->tvisit[t] = w->tstamp;
-    int j = exit_edge[w->tcode[t]]; /* the walk stays in the candidate groups */
+    int j = exit_edge[tri_code(w, t)];
     if (j < 0) /* cannot happen on a closed oriented mesh */
       break;
     const int *tv = &w->tri[3 * t];
@@ -885,14 +881,6 @@ static int cut_loops(tds_wetted_ws *w, double c, int tie, int *shortcut)
       if (np != 0 && np != nv) /* else no triangle of the group is cut */
         w->cand[nc++] = (int)g;
     }
-  /* triangle codes of the groups with a crossing: every triangle the
-   * plane crosses is in one (the others' vertices lie on one side), and
-   * the walks below read them */
-  for (size_t k = 0; k < nc; k++) {
-    size_t g = (size_t)w->cand[k];
-    for (size_t q = w->gt0[g]; q < w->gt0[g + 1]; q++)
-      w->tcode[w->gt[q]] = (unsigned char)tri_code(w, w->gt[q]);
-  }
   int one = nc ? single_loop(w, c, tie, gfirst, glast, nbox, shortcut) : 0;
   if (one)
     return one > 0 ? TDS_OK : TDS_ENOMEM;
@@ -900,7 +888,7 @@ static int cut_loops(tds_wetted_ws *w, double c, int tie, int *shortcut)
     size_t g = (size_t)w->cand[k];
     for (size_t q = w->gt0[g]; q < w->gt0[g + 1]; q++) {
       int t = w->gt[q];
-      unsigned code = w->tcode[t];
+      unsigned code = tri_code(w, t);
       if (code == 0 || code == 7 || w->tvisit[t] == w->tstamp)
         continue;
       if (walk(w, t, c) != TDS_OK)
