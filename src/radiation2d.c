@@ -329,8 +329,9 @@ double complex tds_rad2d_expint(double complex u)
 
 /* Source (W0r, W0i) and dipole a d/dζ (W1r, W1i) at ζ - y_s = yp + i z,
  * analytic pieces: Φ = Re Wr + i Re Wi, Ψ = Im Wr + i Im Wi (i = time). */
-static void source_dipole(double k, double a, double yp, double z, double complex *w0r,
-                          double complex *w0i, double complex *w1r, double complex *w1i)
+static void source_dipole(double k, double a, double yp, double z, int dipole,
+                          double complex *w0r, double complex *w0i, double complex *w1r,
+                          double complex *w1i)
 {
   double complex u = -k * z + I * (k * fabs(yp));
   /* e^u = e^{-kz} e^{i k|y|}: the wave term E below and the series' factor */
@@ -346,6 +347,10 @@ static void source_dipole(double k, double a, double yp, double z, double comple
   double ka = k * a;
   *w0r = -F - I * TDS_PI * s * E;
   *w0i = TDS_PI * E;
+  if (!dipole) { /* (a block without the dipole: heave's) */
+    *w1r = *w1i = 0;
+    return;
+  }
   *w1r = -I * ka * F + a / (yp + I * z) + TDS_PI * s * ka * E;
   *w1i = I * TDS_PI * ka * E;
 }
@@ -354,7 +359,7 @@ void tds_rad2d_source(double k, double y, double z, double complex *phi0, double
                       double complex *phi1, double complex *psi1)
 {
   double complex w0r, w0i, w1r, w1i;
-  source_dipole(k, 1.0 / k, y, z, &w0r, &w0i, &w1r, &w1i);
+  source_dipole(k, 1.0 / k, y, z, 1, &w0r, &w0i, &w1r, &w1i);
   if (phi0)
     *phi0 = creal(w0r) + I * creal(w0i);
   if (psi0)
@@ -700,7 +705,7 @@ static void build(tds_rad2d_ws *w, const tds_mapping *m, int hf, double k, size_
       w->phi01[2 * q] = w->phi01[2 * q + 1] = 0;
     } else {
       double complex w0r, w0i, w1r, w1i;
-      source_dipole(k, a, y - y_s, z, &w0r, &w0i, &w1r, &w1i);
+      source_dipole(k, a, y - y_s, z, pv & 2, &w0r, &w0i, &w1r, &w1i); /* dipole: odd */
       b[0] = sw * cimag(w0r);
       b[1] = sw * cimag(w0i);
       b[2] = sw * cimag(w1r);
