@@ -21,7 +21,7 @@ local options = [[
       controller = function(t, state) return {yaw_moment = N m, sway_force = N, ...} end
       initial = {heave = m, pitch = deg, ..., v = {...}} | "equilibrium" | "rest"
       threads = 1 (threads for the sections of each step; same results for any count)
-      update_every = 1 (rebuild the sections' A, B, F every k-th step; 2 halves the cost,
+      update_every = 1 (rebuild the sections' A, B, F every k-th step; 2: 1.7x faster,
                         changes the RAOs by ~0.05 % at T/100)
       map_tol = 0.001 (rad: angle tolerance of the sections' warm-started mappings)
     The equations are about G in steady-frame axes; coefficients are rebuilt
