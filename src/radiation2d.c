@@ -514,10 +514,30 @@ static int householder_lstsq(size_t n, size_t ncol, size_t ld, double *A, double
     size_t c0 = j + 1;
     for (size_t k = c0; k < ld; k++)
       work[k] = 0;
-    for (size_t i = j; i < n; i++)
-      axpy(ld - c0, A[i * ld + j], A + i * ld + c0, work + c0);
-    for (size_t i = j; i < n; i++)
-      axpy(ld - c0, -tau * A[i * ld + j], work + c0, A + i * ld + c0);
+    /* w = vᵀA and A -= τ v w, two rows a pass (the rows are short: fewer
+     * loop set-ups, and w loaded once for both) */
+    const size_t len = ld - c0;
+    double *restrict wk = work + c0;
+    size_t i = j;
+    for (; i + 1 < n; i += 2) {
+      const double a0 = A[i * ld + j], a1 = A[(i + 1) * ld + j];
+      const double *restrict x0 = A + i * ld + c0, *restrict x1 = A + (i + 1) * ld + c0;
+      for (size_t k = 0; k < len; k++)
+        wk[k] += a0 * x0[k] + a1 * x1[k];
+    }
+    if (i < n)
+      axpy(len, A[i * ld + j], A + i * ld + c0, wk);
+    for (i = j; i + 1 < n; i += 2) {
+      const double t0 = -tau * A[i * ld + j], t1 = -tau * A[(i + 1) * ld + j];
+      double *restrict y0 = A + i * ld + c0, *restrict y1 = A + (i + 1) * ld + c0;
+      for (size_t k = 0; k < len; k++) {
+        const double wv = wk[k];
+        y0[k] += t0 * wv;
+        y1[k] += t1 * wv;
+      }
+    }
+    if (i < n)
+      axpy(len, -tau * A[i * ld + j], wk, A + i * ld + c0);
     A[j * ld + j] = alpha; /* R_jj (the rest of column j below is v, not needed) */
   }
   for (size_t c = ncol; c < ld; c++)
