@@ -253,6 +253,16 @@ static void mapping_to_x(const tds_mapping *m, double *x, size_t *nc)
   *nc = m->nc;
 }
 
+/* sin d, cos d by their Taylor series (cheaper than sincos for the small
+ * steps of the iterations), to below 1e-16 for |d| < 0.05, or with one
+ * term more (wide) for |d| <= 0.2. */
+static void small_rotation(double d, int wide, double *sd, double *cd)
+{
+  double d2 = d * d, s5 = wide ? 1 - d2 * (1.0 / 72) : 1, c5 = wide ? 1 - d2 * (1.0 / 90) : 1;
+  *sd = d * (1 - d2 * (1.0 / 6) * (1 - d2 * (1.0 / 20) * (1 - d2 * (1.0 / 42) * s5)));
+  *cd = 1 - d2 * 0.5 * (1 - d2 * (1.0 / 12) * (1 - d2 * (1.0 / 30) * (1 - d2 * (1.0 / 56) * c5)));
+}
+
 /* Projection of P on the mapped curve near θ0 (ζ0, its θ-derivative d0
  * given): one Gauss–Newton step along the curve (θ kept in [-π/2, π/2]);
  * (sin, cos) of the angle reached into *s, *c.  The exact distance to the
@@ -269,9 +279,8 @@ static void project_angle(tds_pt P, double th0, double s0, double c0, tds_pt z0,
     step = step > 0.2 ? 0.2 : (step < -0.2 ? -0.2 : step);
     double th = th0 + step;
     th = th > TDS_PI / 2 ? TDS_PI / 2 : (th < -TDS_PI / 2 ? -TDS_PI / 2 : th);
-    double d = th - th0, d2 = d * d;
-    double sd = d * (1 - d2 * (1.0 / 6) * (1 - d2 * (1.0 / 20) * (1 - d2 * (1.0 / 42) * (1 - d2 * (1.0 / 72)))));
-    double cd = 1 - d2 * 0.5 * (1 - d2 * (1.0 / 12) * (1 - d2 * (1.0 / 30) * (1 - d2 * (1.0 / 56) * (1 - d2 * (1.0 / 90)))));
+    double sd, cd;
+    small_rotation(th - th0, 1, &sd, &cd); /* the step is at most 0.2 */
     *s = s0 * cd + c0 * sd, *c = c0 * cd - s0 * sd;
   }
 }
@@ -702,7 +711,7 @@ static void set_trig(tds_map_ws *w, size_t N)
  * warm starts it grew to ~1e-9 in the even coefficients, enough to push a
  * symmetric section off radiation2d's parity route (half the cost).  So
  * the angles are made antisymmetric after every update, with their sines
- * and cosines (sin odd, cos even in θ): set_trig_sym, rotate_trig_sym. */
+ * and cosines (sin odd, cos even in θ): set_trig_sym, rotate_trig. */
 /* New angles made antisymmetric when the fit is (see above), with
  * their sines and cosines: for a symmetric fit only the first half's are
  * evaluated (sin odd, cos even in θ). */
@@ -723,48 +732,40 @@ static void set_trig_sym(tds_map_ws *w, size_t N)
   }
 }
 
-/* sin, cos of the new interior θ_j = old + δ_j from those of the old ones by the addition formulas, with
- * the Taylor series of sin δ, cos δ for |δ| < 0.05 (truncation < 1e-16;
- * cheaper than sincos in the iteration, where the steps are small). */
-static void rotate_trig(tds_map_ws *w, size_t N, const double *thold)
+/* sin, cos of angle j moved from told to t, from its old ones by the
+ * addition formulas while the step is small (|t - told| < 0.05), else
+ * afresh. */
+static void turned_trig(const tds_map_ws *w, size_t j, double t, double told, double *sn,
+                        double *cs)
 {
-  for (size_t j = 1; j + 1 < N; j++) { /* interior angles; thold[j - 1] is the old θ_j */
-    double d = w->th[j] - thold[j - 1];
-    if (fabs(d) < 0.05) {
-      double d2 = d * d;
-      double sd = d * (1 - d2 * (1.0 / 6) * (1 - d2 * (1.0 / 20) * (1 - d2 * (1.0 / 42))));
-      double cd = 1 - d2 * 0.5 * (1 - d2 * (1.0 / 12) * (1 - d2 * (1.0 / 30) * (1 - d2 * (1.0 / 56))));
-      double s = w->sn[j], cc = w->cs[j];
-      w->sn[j] = s * cd + cc * sd;
-      w->cs[j] = cc * cd - s * sd;
-    } else {
-      w->sn[j] = sin(w->th[j]);
-      w->cs[j] = cos(w->th[j]);
-    }
+  double d = t - told;
+  if (fabs(d) < 0.05) {
+    double sd, cd;
+    small_rotation(d, 0, &sd, &cd);
+    *sn = w->sn[j] * cd + w->cs[j] * sd;
+    *cs = w->cs[j] * cd - w->sn[j] * sd;
+  } else {
+    *sn = sin(t), *cs = cos(t);
   }
 }
 
-/* rotate_trig made antisymmetric, for a symmetric fit in one half-pass:
- * the angles averaged into antisymmetry first, the first half's sines and
- * cosines rotated, the second half's mirrored. */
-static void rotate_trig_sym(tds_map_ws *w, size_t N, const double *thold)
+/* The sines and cosines of the interior angles after an update (thold[j-1]
+ * the old θ_j); a symmetric fit's angles are made antisymmetric first (see
+ * above) and only the first half's are turned, the second half mirrored. */
+static void rotate_trig(tds_map_ws *w, size_t N, const double *thold)
 {
   if (!w->sym) {
-    rotate_trig(w, N, thold);
+    for (size_t j = 1; j + 1 < N; j++) {
+      double sn, cs;
+      turned_trig(w, j, w->th[j], thold[j - 1], &sn, &cs);
+      w->sn[j] = sn, w->cs[j] = cs;
+    }
     return;
   }
   for (size_t j = 1, k = N - 2; j < k; j++, k--) {
-    double t = 0.5 * (w->th[j] - w->th[k]), d = t - thold[j - 1], sn, cs;
+    double t = 0.5 * (w->th[j] - w->th[k]), sn, cs;
     w->th[j] = t, w->th[k] = -t;
-    if (fabs(d) < 0.05) {
-      double d2 = d * d;
-      double sd = d * (1 - d2 * (1.0 / 6) * (1 - d2 * (1.0 / 20) * (1 - d2 * (1.0 / 42))));
-      double cd = 1 - d2 * 0.5 * (1 - d2 * (1.0 / 12) * (1 - d2 * (1.0 / 30) * (1 - d2 * (1.0 / 56))));
-      sn = w->sn[j] * cd + w->cs[j] * sd;
-      cs = w->cs[j] * cd - w->sn[j] * sd;
-    } else {
-      sn = sin(t), cs = cos(t);
-    }
+    turned_trig(w, j, t, thold[j - 1], &sn, &cs);
     w->sn[j] = sn, w->sn[k] = -sn;
     w->cs[j] = cs, w->cs[k] = cs;
   }
@@ -772,7 +773,6 @@ static void rotate_trig_sym(tds_map_ws *w, size_t N, const double *thold)
     w->th[N / 2] = 0, w->sn[N / 2] = 0, w->cs[N / 2] = 1;
   }
 }
-
 
 /* Powers w_j^m, m = 0 .. M, of w_j = sin θ_j + i cos θ_j, stored by m
  * (inner loops run over the points, independent and contiguous). */
@@ -1211,7 +1211,7 @@ static int iterate(tds_map_ws *w, size_t N, size_t nc, const double *fixed, size
     }
     for (size_t j = 0; j < ni; j++)
       w->th[j + 1] = w->thn[j + 1];
-    rotate_trig_sym(w, N, hx); /* hx holds the old interior angles */
+    rotate_trig(w, N, hx); /* hx holds the old interior angles */
     hist++;
   }
   return FIT_NOCONV;

@@ -50,10 +50,10 @@ struct tds_rad2d_ws {
   double ct_a, ct_c[TDS_MAP_MAXC];
   double complex *e0, *e1;       /* n_an each: Gram–Schmidt vectors */
   double complex *za, *zb;       /* reference route: n_an * (2 n_mp + 3), n_an * 3 */
-  double *pr, *pi, *qr, *qi;     /* n_an * np: σ_q^{-n}, σ_q^{-n}/n (real, imaginary) at the
-                                  fixed angles, tabulated once (they are the map's
-                                  building blocks: no power recurrence per solve) */
-  double *qer, *qei, *qor, *qoi; /* n_an * nph: the same σ^{-n}/n at even n = 2l and odd
+  double *pr, *pi;               /* n_an * np: σ_q^{-n} (real, imaginary) at the fixed
+                                  angles, tabulated once (the map's building blocks: no
+                                  power recurrence per solve) */
+  double *qer, *qei, *qor, *qoi; /* n_an * nph: σ_q^{-n}/n at even n = 2l and odd
                                   n = 2l + 1, contiguous in l (a parity's sums) */
   size_t nph;
   double *inv;                   /* np: 1/n */
@@ -153,8 +153,6 @@ tds_rad2d_ws *tds_rad2d_ws_new(size_t n_mp, size_t n_an)
   w->zb = malloc(n_an * 3 * sizeof *w->zb);
   w->pr = malloc(n_an * w->np * sizeof *w->pr);
   w->pi = malloc(n_an * w->np * sizeof *w->pi);
-  w->qr = malloc(n_an * w->np * sizeof *w->qr);
-  w->qi = malloc(n_an * w->np * sizeof *w->qi);
   w->nph = w->np / 2 + 1;
   w->qer = malloc(n_an * w->nph * sizeof *w->qer);
   w->qei = malloc(n_an * w->nph * sizeof *w->qei);
@@ -167,7 +165,7 @@ tds_rad2d_ws *tds_rad2d_ws_new(size_t n_mp, size_t n_an)
   w->fdz = malloc(n_an * sizeof *w->fdz);
   if (!w->theta || !w->wq || !w->sw || !w->sth || !w->cth || !w->y || !w->z || !w->dy || !w->dz || !w->phi ||
       !w->phi01 || !w->phim || !w->aug || !w->work || !w->sym || !w->mc || !w->ne || !w->e0 || !w->e1 || !w->za || !w->zb ||
-      !w->pr || !w->pi || !w->qr || !w->qi || !w->qer || !w->qei || !w->qor || !w->qoi || !w->inv || !w->fy || !w->fz || !w->fdy || !w->fdz) {
+      !w->pr || !w->pi || !w->qer || !w->qei || !w->qor || !w->qoi || !w->inv || !w->fy || !w->fz || !w->fdy || !w->fdz) {
     tds_rad2d_ws_free(w);
     return NULL;
   }
@@ -184,19 +182,17 @@ tds_rad2d_ws *tds_rad2d_ws_new(size_t n_mp, size_t n_an)
     /* σ^{-j} by the recurrence the solves used to run (same bits) */
     const double cr = w->sth[q], ci = -w->cth[q]; /* 1/σ = conj(σ), σ = sin θ + i cos θ */
     double *pr = w->pr + q * w->np, *pi = w->pi + q * w->np;
-    double *qr = w->qr + q * w->np, *qi = w->qi + q * w->np;
-    pr[0] = 1, pi[0] = 0, qr[0] = qi[0] = 0;
+    double *er = w->qer + q * w->nph, *ei = w->qei + q * w->nph;
+    double *orr = w->qor + q * w->nph, *oi = w->qoi + q * w->nph;
+    memset(er, 0, w->nph * sizeof *er), memset(ei, 0, w->nph * sizeof *ei);
+    memset(orr, 0, w->nph * sizeof *orr), memset(oi, 0, w->nph * sizeof *oi);
+    pr[0] = 1, pi[0] = 0; /* (σ^0/0 is taken as 0) */
     for (size_t j = 1; j < w->np; j++) {
       pr[j] = pr[j - 1] * cr - pi[j - 1] * ci;
       pi[j] = pr[j - 1] * ci + pi[j - 1] * cr;
-      qr[j] = pr[j] * w->inv[j];
-      qi[j] = pi[j] * w->inv[j];
-    }
-    double *er = w->qer + q * w->nph, *ei = w->qei + q * w->nph;
-    double *orr = w->qor + q * w->nph, *oi = w->qoi + q * w->nph;
-    for (size_t l = 0; l < w->nph; l++) {
-      er[l] = 2 * l < w->np ? qr[2 * l] : 0, ei[l] = 2 * l < w->np ? qi[2 * l] : 0;
-      orr[l] = 2 * l + 1 < w->np ? qr[2 * l + 1] : 0, oi[l] = 2 * l + 1 < w->np ? qi[2 * l + 1] : 0;
+      double *qr = j % 2 ? orr : er, *qi = j % 2 ? oi : ei;
+      qr[j / 2] = pr[j] * w->inv[j];
+      qi[j / 2] = pi[j] * w->inv[j];
     }
   }
   return w;
@@ -229,8 +225,6 @@ void tds_rad2d_ws_free(tds_rad2d_ws *w)
   free(w->zb);
   free(w->pr);
   free(w->pi);
-  free(w->qr);
-  free(w->qi);
   free(w->qer);
   free(w->qei);
   free(w->qor);
@@ -617,17 +611,15 @@ static void build(tds_rad2d_ws *w, const tds_mapping *m, int hf, double k, size_
 {
   /* par: the multipoles needed, 1 even m, 2 odd m, 3 both (a symmetric
    * section's blocks are one parity each: the other's columns of aug and
-   * phim are then not written, and not read), summed per parity; 0 all, by
-   * the general route's sums (the same terms in the same order) */
-  const int pv = par ? par : 3; /* the parities built */
-  const size_t n = w->n_an, M = 2 * n_mp + 1, nm = 2 * n_mp, ncol = nm + 1, ld = ncol + NRHS;
-  const size_t nc = m->nc, nmax = M + (nc ? nc - 1 : 0);
+   * phim are then not written, and not read) */
+  const size_t n = w->n_an, nm = 2 * n_mp, ncol = nm + 1, ld = ncol + NRHS;
+  const size_t nc = m->nc;
   const double a = m->a, ka = hf ? 1 : k * a;
 
   /* The multipoles' pieces σ^{-m} and g_m depend on the map only: kept in
    * w->mc (Re σ^{-m}, Im σ^{-m}, Re g_m, Im g_m per point and m) and reused
    * while the same map comes back (frequency sweeps, FK after a solve). */
-  const int reuse = (w->mc_valid & pv) == pv && w->mc_q0 <= q0 && w->mc_nmp == n_mp &&
+  const int reuse = (w->mc_valid & par) == par && w->mc_q0 <= q0 && w->mc_nmp == n_mp &&
                     w->mc_a == a && w->mc_nc == nc &&
                     memcmp(w->mc_c, m->c, nc * sizeof *m->c) == 0;
   if (reuse)
@@ -636,62 +628,45 @@ static void build(tds_rad2d_ws *w, const tds_mapping *m, int hf, double k, size_
     w->mc_valid = 0;
     w->mc_hits = 0;
     w->ne_valid = 0;
-    (void)nmax; /* < w->np: the tables reach it */
     for (size_t q = q0; q < n; q++) {
       const double *pr = w->pr + q * w->np, *pi = w->pi + q * w->np;
-      const double *qr = w->qr + q * w->np, *qi = w->qi + q * w->np;
       /* g_m = -σ^{-(m-1)}/(m-1) + Σ_k k c_k σ^{-(m+k)}/(m+k), m = 2..M */
       double *c4 = w->mc + q * 4 * nm, *gr = c4 + 2 * nm, *gi = c4 + 3 * nm;
-      if (par == 0) { /* all m, the general route */
-        for (size_t mm = 2; mm <= M; mm++) {
-          c4[mm - 2] = pr[mm];
-          c4[nm + mm - 2] = pi[mm];
-          gr[mm - 2] = -qr[mm - 1];
-          gi[mm - 2] = -qi[mm - 1];
+      /* per parity, m = 2i + 2 or 2i + 3, i < n_mp */
+      const size_t ph = w->nph;
+      const double *er = w->qer + q * ph, *ei = w->qei + q * ph;
+      const double *orr = w->qor + q * ph, *oi = w->qoi + q * ph;
+      for (int pp = 0; pp < 2; pp++) {
+        if (!(par & (1 << pp)))
+          continue;
+        /* g over the parity's i, contiguous: q_{m-1} and q_{m+j} from the
+         * even/odd tables (m even: m-1 odd, m+j of j's opposite parity) */
+        double tr[TDS_RAD2D_NMP_MAX], ti[TDS_RAD2D_NMP_MAX];
+        const size_t mb = 2 + (size_t)pp;
+        for (size_t i = 0; i < n_mp; i++) {
+          const size_t n1 = mb + 2 * i - 1; /* m - 1 */
+          tr[i] = -(n1 % 2 ? orr[n1 / 2] : er[n1 / 2]);
+          ti[i] = -(n1 % 2 ? oi[n1 / 2] : ei[n1 / 2]);
         }
         for (size_t j = 1; j < nc; j++) {
           const double bj = (double)j * m->c[j];
           if (bj == 0)
             continue;
-          axpy(M - 1, bj, qr + j + 2, gr);
-          axpy(M - 1, bj, qi + j + 2, gi);
+          const size_t n0 = mb + j; /* m + j at i = 0 */
+          const double *sr = (n0 % 2 ? orr : er) + n0 / 2, *si = (n0 % 2 ? oi : ei) + n0 / 2;
+          axpy(n_mp, bj, sr, tr);
+          axpy(n_mp, bj, si, ti);
         }
-      } else { /* per parity, m = 2i + 2 or 2i + 3, i < n_mp */
-        const size_t ph = w->nph;
-        const double *er = w->qer + q * ph, *ei = w->qei + q * ph;
-        const double *orr = w->qor + q * ph, *oi = w->qoi + q * ph;
-        for (int pp = 0; pp < 2; pp++) {
-          if (!(par & (1 << pp)))
-            continue;
-          /* g over the parity's i, contiguous: q_{m-1} and q_{m+j} from the
-           * even/odd tables (m even: m-1 odd, m+j of j's opposite parity) */
-          double tr[TDS_RAD2D_NMP_MAX], ti[TDS_RAD2D_NMP_MAX];
-          const size_t mb = 2 + (size_t)pp;
-          for (size_t i = 0; i < n_mp; i++) {
-            const size_t n1 = mb + 2 * i - 1; /* m - 1 */
-            tr[i] = -(n1 % 2 ? orr[n1 / 2] : er[n1 / 2]);
-            ti[i] = -(n1 % 2 ? oi[n1 / 2] : ei[n1 / 2]);
-          }
-          for (size_t j = 1; j < nc; j++) {
-            const double bj = (double)j * m->c[j];
-            if (bj == 0)
-              continue;
-            const size_t n0 = mb + j; /* m + j at i = 0 */
-            const double *sr = (n0 % 2 ? orr : er) + n0 / 2, *si = (n0 % 2 ? oi : ei) + n0 / 2;
-            axpy(n_mp, bj, sr, tr);
-            axpy(n_mp, bj, si, ti);
-          }
-          for (size_t i = 0; i < n_mp; i++) {
-            const size_t mm = mb + 2 * i;
-            c4[mm - 2] = pr[mm];
-            c4[nm + mm - 2] = pi[mm];
-            gr[mm - 2] = tr[i];
-            gi[mm - 2] = ti[i];
-          }
+        for (size_t i = 0; i < n_mp; i++) {
+          const size_t mm = mb + 2 * i;
+          c4[mm - 2] = pr[mm];
+          c4[nm + mm - 2] = pi[mm];
+          gr[mm - 2] = tr[i];
+          gi[mm - 2] = ti[i];
         }
       }
     }
-    w->mc_valid = pv;
+    w->mc_valid = par;
     w->mc_q0 = q0;
     w->mc_nmp = n_mp;
     w->mc_a = a;
@@ -703,7 +678,7 @@ static void build(tds_rad2d_ws *w, const tds_mapping *m, int hf, double k, size_
     const double *c4 = w->mc + q * 4 * nm, *Pr = c4, *Pi = c4 + nm, *Gr = c4 + 2 * nm,
                  *Gi = c4 + 3 * nm;
     double *row = w->aug + q * ld, *prow = w->phim + q * nm;
-    const size_t j0 = pv == 2 ? 1 : 0, js = pv == 3 ? 1 : 2; /* column j: m = j + 2 */
+    const size_t j0 = par == 2 ? 1 : 0, js = par == 3 ? 1 : 2; /* column j: m = j + 2 */
     if (hf)
       for (size_t j = j0; j < nm; j += js) { /* W = i g */
         prow[j] = -Gi[j];
@@ -725,7 +700,7 @@ static void build(tds_rad2d_ws *w, const tds_mapping *m, int hf, double k, size_
       w->phi01[2 * q] = w->phi01[2 * q + 1] = 0;
     } else {
       double complex w0r, w0i, w1r, w1i;
-      source_dipole(k, a, y - y_s, z, pv & 2, &w0r, &w0i, &w1r, &w1i); /* dipole: odd */
+      source_dipole(k, a, y - y_s, z, par & 2, &w0r, &w0i, &w1r, &w1i); /* dipole: odd */
       b[0] = sw * cimag(w0r);
       b[1] = sw * cimag(w0i);
       b[2] = sw * cimag(w1r);
@@ -1179,7 +1154,7 @@ int tds_rad2d_solve(tds_rad2d_ws *w, const tds_mapping *m, double omega,
       return st;
     goto forces;
   }
-  build(w, m, hf, k, n_mp, y_s, yc, zc, 0, 0);
+  build(w, m, hf, k, n_mp, y_s, yc, zc, 0, 3);
 
   /* Spread of each right-hand side about its mean (for resid). */
   for (int kk = 0; kk < 3; kk++) {
