@@ -58,11 +58,18 @@ static const double PHI2[10] = {1.0 / 2,
                                 9.0 / 3628800,
                                 10.0 / 39916800};
 
+/* sin μ, exactly 0 in head and following seas (not the 1.2e-16 of
+ * sin(π)): the integrands are then real exponentials in z. */
+static double heading_sin(const tds_wave *w)
+{
+  double s = sin(w->heading);
+  return fabs(s) < 1e-15 ? 0.0 : s;
+}
+
 void tds_exc_fk_contour(const tds_wave *w, double x1, const tds_pt *p, size_t n, double yG,
                         double zG, double complex f[3])
 {
-  /* sin μ is 0 in head and following seas, not the 1.2e-16 of sin(π) */
-  const double K = w->k, s0 = sin(w->heading), s = fabs(s0) < 1e-15 ? 0.0 : s0;
+  const double K = w->k, s = heading_sin(w);
   f[0] = f[1] = f[2] = 0;
   if (n < 2)
     return;
@@ -124,7 +131,7 @@ void tds_exc_fk_contour(const tds_wave *w, double x1, const tds_pt *p, size_t n,
 void tds_exc_fk_mapped(const tds_wave *w, double x1, const tds_exc_nodes *c, double yG,
                        double zG, double complex f[3])
 {
-  const double K = w->k, s = sin(w->heading);
+  const double K = w->k, s = heading_sin(w);
   f[0] = f[1] = f[2] = 0;
   for (size_t k = 0; k < c->n; k++) {
     double complex E = c->wt[k] * cexp(K * (I * c->y[k] * s - c->z[k]));
@@ -139,7 +146,7 @@ void tds_exc_fk_mapped(const tds_wave *w, double x1, const tds_exc_nodes *c, dou
 
 void tds_exc_diffraction(const tds_wave *w, double x1, const tds_exc_nodes *c, double complex h[3])
 {
-  const double K = w->k, s0 = sin(w->heading), s = fabs(s0) < 1e-15 ? 0.0 : s0; /* as above */
+  const double K = w->k, s = heading_sin(w);
   h[0] = h[1] = h[2] = 0;
   if (!c->phi)
     return;
