@@ -408,6 +408,10 @@ static int check_params(const tds_rad2d_params *p, size_t nmp_max, tds_error *er
                          nmp_max);
   if (p->method != TDS_RAD2D_FAST && p->method != TDS_RAD2D_ZGELS)
     return tds_error_set(err, TDS_EINVAL, "radiation: unknown method %d", p->method);
+  if (p->modes & ~(unsigned)(TDS_RAD2D_SWAY | TDS_RAD2D_HEAVE | TDS_RAD2D_ROLL))
+    return tds_error_set(err, TDS_EINVAL,
+                         "radiation: modes 0x%x: only TDS_RAD2D_SWAY, _HEAVE, _ROLL (or 0, all)",
+                         p->modes);
   return TDS_OK;
 }
 

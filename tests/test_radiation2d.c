@@ -1023,6 +1023,10 @@ static void test_modes(tds_rad2d_ws *w)
   check_true("rad2d-modes-120", memcmp(full.A, part.A, sizeof full.A) == 0 &&
                                     memcmp(full.B, part.B, sizeof full.B) == 0 && full.A[0] != 0,
              "asymmetric section: all modes solved whatever the mask");
+  tds_error e;
+  p.modes = 8;
+  check_status("rad2d-modes-130", tds_rad2d_solve(w, &m, om, &p, &part, &e), TDS_EINVAL, e.msg,
+               "modes");
   tds_rad2d_ws_sweep(w, 1);
 }
 
