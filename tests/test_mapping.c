@@ -103,6 +103,32 @@ static size_t heel_clip(const tds_pt *s, size_t n, double phi, double yg, double
   return m;
 }
 
+/* A random star-shaped section, flat to deep (B/2T from 0.22 to 4.5),
+ * 41 points from the port waterline round the keel; seed advanced. */
+static size_t random_section(unsigned *seed, tds_pt *q)
+{
+  double amp[6], ph[6];
+  for (int k = 0; k < 6; k++) {
+    *seed = *seed * 1103515245u + 12345u;
+    amp[k] = ((double)(*seed >> 8) / 16777216.0) * 0.25 / (1 + k);
+    *seed = *seed * 1103515245u + 12345u;
+    ph[k] = ((double)(*seed >> 8) / 16777216.0) * 2 * TDS_PI;
+  }
+  *seed = *seed * 1103515245u + 12345u;
+  double hb = exp(3 * ((double)(*seed >> 8) / 16777216.0 - 0.5));
+  *seed = *seed * 1103515245u + 12345u;
+  double dr = 0.3 + 2 * ((double)(*seed >> 8) / 16777216.0);
+  size_t n = 0;
+  for (int i = 0; i <= 40; i++) {
+    double f = -TDS_PI / 2 + TDS_PI * i / 40, r = 1;
+    for (int k = 0; k < 6; k++)
+      r += amp[k] * sin((k + 1) * (f + TDS_PI / 2) + ph[k]) * cos(f);
+    q[n++] = (tds_pt){dr * hb * r * sin(f), dr * r * cos(f)};
+  }
+  q[0].z = q[n - 1].z = 0;
+  return n;
+}
+
 /* Rectangle B x T with bilge radius r (nq points per quarter circle),
  * whole section up to z = -D (D = 0: a wetted contour ending on z = 0). */
 static size_t rectangle(double B, double T, double r, int nq, double D, tds_pt *p)
@@ -941,25 +967,7 @@ static void test_errors(tds_map_ws *w)
   const int TRIES = 60;
   tds_map_opts_default(&o);
   for (int t = 0; t < TRIES; t++) {
-    double amp[6], ph[6], hb, dr;
-    for (int k = 0; k < 6; k++) {
-      seed = seed * 1103515245u + 12345u;
-      amp[k] = ((double)(seed >> 8) / 16777216.0) * 0.25 / (1 + k);
-      seed = seed * 1103515245u + 12345u;
-      ph[k] = ((double)(seed >> 8) / 16777216.0) * 2 * TDS_PI;
-    }
-    seed = seed * 1103515245u + 12345u;
-    hb = exp(3 * ((double)(seed >> 8) / 16777216.0 - 0.5)); /* B/2T from 0.22 to 4.5 */
-    seed = seed * 1103515245u + 12345u;
-    dr = 0.3 + 2 * ((double)(seed >> 8) / 16777216.0);
-    n = 0;
-    for (int i = 0; i <= 40; i++) {
-      double f = -TDS_PI / 2 + TDS_PI * i / 40, r = 1;
-      for (int k = 0; k < 6; k++)
-        r += amp[k] * sin((k + 1) * (f + TDS_PI / 2) + ph[k]) * cos(f);
-      q[n++] = (tds_pt){dr * hb * r * sin(f), dr * r * cos(f)};
-    }
-    q[0].z = q[n - 1].z = 0;
+    n = random_section(&seed, q);
     if (tds_section_validate(q, n, 1e-9, &e) != TDS_OK)
       continue;
     st = tds_map_multi(q, n, &o, NULL, w, &m, &e);
@@ -974,25 +982,7 @@ static void test_errors(tds_map_ws *w)
   seed = 99;
   int found = 0;
   for (int t = 0; t < 400 && !found; t++) {
-    double amp[6], ph[6], hb, dr;
-    for (int k = 0; k < 6; k++) {
-      seed = seed * 1103515245u + 12345u;
-      amp[k] = ((double)(seed >> 8) / 16777216.0) * 0.25 / (1 + k);
-      seed = seed * 1103515245u + 12345u;
-      ph[k] = ((double)(seed >> 8) / 16777216.0) * 2 * TDS_PI;
-    }
-    seed = seed * 1103515245u + 12345u;
-    hb = exp(3 * ((double)(seed >> 8) / 16777216.0 - 0.5));
-    seed = seed * 1103515245u + 12345u;
-    dr = 0.3 + 2 * ((double)(seed >> 8) / 16777216.0);
-    n = 0;
-    for (int i = 0; i <= 40; i++) {
-      double f = -TDS_PI / 2 + TDS_PI * i / 40, r = 1;
-      for (int k = 0; k < 6; k++)
-        r += amp[k] * sin((k + 1) * (f + TDS_PI / 2) + ph[k]) * cos(f);
-      q[n++] = (tds_pt){dr * hb * r * sin(f), dr * r * cos(f)};
-    }
-    q[0].z = q[n - 1].z = 0;
+    n = random_section(&seed, q);
     if (tds_section_validate(q, n, 1e-9, &e) != TDS_OK)
       continue;
     if (tds_map_multi(q, n, &o, NULL, w, &m, &e) != TDS_OK || !(m.fallback & TDS_MAP_FB_FEWER) ||
