@@ -1671,6 +1671,15 @@ int tds_map_multi_warm(const tds_pt *p, size_t n, const tds_map_opts *opts,
   return map_multi(p, n, opts, warm, state, w, m, err);
 }
 
+/* The Lewis form of pr into *l on first use (*st < 0: not yet formed);
+ * 1 if it is usable. */
+static int lewis_lazy(const tds_section_props *pr, tds_mapping *l, int *st, tds_error *err)
+{
+  if (*st < 0)
+    *st = lewis_from_props(pr, l, err);
+  return *st == TDS_OK;
+}
+
 static int map_multi(const tds_pt *p, size_t n, const tds_map_opts *opts, const tds_mapping *warm,
                      tds_map_warm *state, tds_map_ws *w, tds_mapping *m, tds_error *err)
 {
@@ -1743,15 +1752,16 @@ static int map_multi(const tds_pt *p, size_t n, const tds_map_opts *opts, const 
     w->mze[j] = w->pz[j] - w->pz[k], w->mzo[j] = w->pz[j] + w->pz[k];
   }
 
-  /* start map: warm, else Lewis of the contour */
+  /* start map: warm, else Lewis of the contour (formed when first needed:
+   * a warm start that succeeds never does) */
   tds_mapping lewis;
-  int lst = lewis_from_props(&pr, &lewis, err);
+  int lst = -1;
   double sx[TDS_MAP_MAXC + 1];
   size_t snc;
   int use_warm = warm && warm->nc <= TDS_MAP_MAXC && warm->a > 0 && isfinite(warm->a);
   if (use_warm)
     mapping_to_x(warm, sx, &snc);
-  else if (lst == TDS_OK)
+  else if (lewis_lazy(&pr, &lewis, &lst, err))
     mapping_to_x(&lewis, sx, &snc);
   else {
     sx[0] = 0, snc = 0; /* uniform angles */
@@ -1806,7 +1816,7 @@ static int map_multi(const tds_pt *p, size_t n, const tds_map_opts *opts, const 
    * shape that is rejected (a critical point, a crossing, the test curve):
    * the iteration's fixed point does not depend on where it starts */
   if (r != FIT_OK && r != FIT_CRIT && r != FIT_CROSS && r != FIT_TEST && use_warm &&
-      lst == TDS_OK) {
+      lewis_lazy(&pr, &lewis, &lst, err)) {
     int its = m->iterations;
     mapping_to_x(&lewis, sx, &snc);
     r = fit_once(w, &fc, nc, opts, sx, snc, 0, m);
@@ -1831,7 +1841,7 @@ static int map_multi(const tds_pt *p, size_t n, const tds_map_opts *opts, const 
     if (n2 < 2)
       break;
     tds_mapping t;
-    if (lst == TDS_OK)
+    if (lewis_lazy(&pr, &lewis, &lst, err))
       mapping_to_x(&lewis, sx, &snc);
     int r2 = fit_once(w, &fc, n2, opts, sx, snc, 0, &t);
     if (r2 == FIT_OK) {
@@ -1848,7 +1858,7 @@ static int map_multi(const tds_pt *p, size_t n, const tds_map_opts *opts, const 
       return TDS_OK;
     }
   }
-  if (lst != TDS_OK)
+  if (!lewis_lazy(&pr, &lewis, &lst, err))
     return lst; /* message already in err */
   *m = lewis;
   offsets_vs_map(w->pts, n, m, m);
