@@ -2,6 +2,7 @@
 #include "lua_conv.h"
 
 #include "lua_tdstrip.h"
+#include "mapping.h"
 
 #include <lauxlib.h>
 #include <math.h>
@@ -69,6 +70,16 @@ const char *tdslua_optstrfield(lua_State *L, int idx, const char *key, const cha
   }
   lua_pop(L, 1); /* the string stays alive: it is referenced by the table */
   return s;
+}
+
+int tdslua_optmethod(lua_State *L, int idx)
+{
+  const char *m = tdslua_optstrfield(L, idx, "method", "multi");
+  if (strcmp(m, "multi") == 0)
+    return TDS_MAP_MULTI;
+  if (strcmp(m, "lewis") == 0)
+    return TDS_MAP_LEWIS;
+  return luaL_error(L, "field 'method': \"multi\" or \"lewis\" expected, got \"%s\"", m);
 }
 
 void tdslua_checkkeys(lua_State *L, int idx, const char *const *allowed)

@@ -28,6 +28,9 @@ int tdslua_hasfield(lua_State *L, int idx, const char *key);
 lua_Integer tdslua_optintfield(lua_State *L, int idx, const char *key, lua_Integer def);
 /* String field, def when nil. Returned pointer valid while the table lives. */
 const char *tdslua_optstrfield(lua_State *L, int idx, const char *key, const char *def);
+/* Field 'method' of the table at idx: "multi" (the default when nil) or
+ * "lewis" -> TDS_MAP_MULTI or TDS_MAP_LEWIS; raises on anything else. */
+int tdslua_optmethod(lua_State *L, int idx);
 /* Raise if the table at idx has a key not in the NULL-terminated list. */
 void tdslua_checkkeys(lua_State *L, int idx, const char *const *allowed);
 

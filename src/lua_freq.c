@@ -119,13 +119,7 @@ static void read_common(lua_State *L, int t, const tds_hull *h, common_opts *c)
   if (tdslua_hasfield(L, t, "fn"))
     c->U = tdslua_optfield(L, t, "fn", 0) * sqrt(ld->g * lpp_of(h));
   c->mu = tdslua_optfield(L, t, "heading", 180) * TDS_DEG;
-  const char *m = tdslua_optstrfield(L, t, "method", "multi");
-  if (strcmp(m, "multi") == 0)
-    c->o.method = TDS_MAP_MULTI;
-  else if (strcmp(m, "lewis") == 0)
-    c->o.method = TDS_MAP_LEWIS;
-  else
-    luaL_error(L, "field 'method': \"multi\" or \"lewis\" expected, got \"%s\"", m);
+  c->o.method = tdslua_optmethod(L, t);
   lua_Integer n = tdslua_optintfield(L, t, "n", 0);
   if (n < 0 || n > TDS_MAP_MAXC)
     luaL_error(L, "field 'n': 1 .. %d mapping coefficients expected", TDS_MAP_MAXC);

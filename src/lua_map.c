@@ -90,14 +90,7 @@ static int l_map(lua_State *L)
   static const char *const keys[] = {"method", "n",        "npts",     "resample",
                                      "tol",    "maxiter",  "fallback", "warm", NULL};
   tdslua_checkkeys(L, opt, keys);
-  const char *meth = tdslua_optstrfield(L, opt, "method", "multi");
-  int method;
-  if (strcmp(meth, "multi") == 0)
-    method = TDS_MAP_MULTI;
-  else if (strcmp(meth, "lewis") == 0)
-    method = TDS_MAP_LEWIS;
-  else
-    return luaL_error(L, "field 'method': \"multi\" or \"lewis\" expected, got \"%s\"", meth);
+  int method = tdslua_optmethod(L, opt);
   tds_map_opts o;
   tds_map_opts_default(&o);
   lua_Integer nc = tdslua_optintfield(L, opt, "n", (lua_Integer)o.n);

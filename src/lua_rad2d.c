@@ -136,14 +136,7 @@ static int l_section_coeffs(lua_State *L)
   static const char *const keys[] = {"method", "n", "rho", "g", "roll_centre", "n_mp", "n_an",
                                      "heading", NULL};
   tdslua_checkkeys(L, opt, keys);
-  const char *meth = tdslua_optstrfield(L, opt, "method", "multi");
-  int method;
-  if (strcmp(meth, "multi") == 0)
-    method = TDS_MAP_MULTI;
-  else if (strcmp(meth, "lewis") == 0)
-    method = TDS_MAP_LEWIS;
-  else
-    return luaL_error(L, "field 'method': \"multi\" or \"lewis\" expected, got \"%s\"", meth);
+  int method = tdslua_optmethod(L, opt);
   lua_Integer nc = tdslua_optintfield(L, opt, "n", 14);
   luaL_argcheck(L, nc >= 1 && nc <= TDS_MAP_MAXC, opt, "field 'n': 1 .. 64 coefficients");
   tds_rad2d_params p;

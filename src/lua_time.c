@@ -333,9 +333,7 @@ static void parse_opts(lua_State *L, int opt, const tds_hull *h, tds_td_opts *o,
   static const char *const cs[] = {"lagged", "iterated", NULL};
   static const int csv[] = {TDS_TD_LAGGED, TDS_TD_ITERATED};
   o->coupling = pick_str(L, opt, "coupling", cs, csv, TDS_TD_LAGGED);
-  static const char *const ms[] = {"multi", "lewis", NULL};
-  static const int msv[] = {TDS_MAP_MULTI, TDS_MAP_LEWIS};
-  o->method = pick_str(L, opt, "method", ms, msv, TDS_MAP_MULTI);
+  o->method = tdslua_optmethod(L, opt);
   static const char *const ds[] = {"stf", "soding", "none", NULL};
   static const int dsv[] = {TDS_EXC_STF, TDS_EXC_SODING, 0};
   o->diffraction = pick_str(L, opt, "diffraction", ds, dsv, TDS_EXC_STF);
