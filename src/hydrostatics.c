@@ -460,6 +460,32 @@ void tds_hydro_force_wave(const tds_hull *h, const double xi[6], const tds_wave 
   moment[0] = M[0], moment[1] = M[1], moment[2] = M[2];
 }
 
+/* tds_hydro_force_wave_ws's callbacks for tds_meshclip_scan. */
+typedef struct {
+  const double *pcum; /* summed along each band from its first triangle */
+  size_t ng;
+  const int *tri;
+  const double *xs, *dep;
+  double rg, zG;
+  double *F, *M, *sum;
+} wave_ctx;
+
+static void wave_wet(void *ctx, size_t t0, size_t t1)
+{
+  wave_ctx *c = ctx;
+  const double *hi = c->pcum + NPB * (t1 - 1);
+  const double *lo = t0 % (2 * c->ng) ? c->pcum + NPB * (t0 - 1) : NULL; /* a band's start */
+  for (int i = 0; i < NPB; i++)
+    c->sum[i] += hi[i] - (lo ? lo[i] : 0);
+}
+
+static void wave_cut(void *ctx, size_t t)
+{
+  wave_ctx *c = ctx;
+  wave_tri(c->xs, &c->tri[3 * t], c->dep, c->rg, c->zG, c->F, c->M);
+  wave_tri(c->xs, &c->tri[3 * (t + 1)], c->dep, c->rg, c->zG, c->F, c->M);
+}
+
 void tds_hydro_force_wave_ws(tds_hydro_ws *ws, const double xi[6], const tds_wave *w, double t,
                              double force[3], double moment[3])
 {
@@ -480,38 +506,10 @@ void tds_hydro_force_wave_ws(tds_hydro_ws *ws, const double xi[6], const tds_wav
     wf[v] = dep[v] > 0;
   double F[3] = {0, 0, 0}, M[3] = {0, 0, 0}, sum[NPB] = {0};
   double zG = f.t[2] - hG;
-  const size_t ng = m->ng;
-  /* the band scan of meshclip.c: runs of wet columns from the band sums,
-   * dry ones skipped, the quads at the (wave) surface clipped */
-  for (size_t rr = 0; rr + 1 < m->nring; rr++) {
-    const unsigned char *w0 = wf + rr * ng, *w1 = w0 + ng;
-    const size_t base = 2 * rr * ng;
-    size_t k = 0;
-    while (k < ng) {
-      size_t k1 = k + 1 < ng ? k + 1 : 0;
-      int a = w0[k] + w1[k], b1 = w0[k1] + w1[k1];
-      if (a == 2 && b1 == 2) {
-        size_t e = k + 1;
-        while (e < ng && (w0[e] & w1[e]))
-          e++;
-        size_t end = e < ng || !(w0[0] & w1[0]) ? e - 1 : ng; /* quads k .. end-1 wet */
-        const double *hi = ws->pcum + NPB * (base + 2 * end - 1);
-        const double *lo = k ? ws->pcum + NPB * (base + 2 * k - 1) : NULL;
-        for (int i = 0; i < NPB; i++)
-          sum[i] += hi[i] - (lo ? lo[i] : 0);
-        k = end;
-      } else if (a == 0 && b1 == 0) {
-        size_t e = k + 1;
-        while (e < ng && !(w0[e] | w1[e]))
-          e++;
-        k = e < ng || (w0[0] | w1[0]) ? e - 1 : ng;
-      } else {
-        wave_tri(xs, &m->tri[3 * (base + 2 * k)], dep, rg, zG, F, M);
-        wave_tri(xs, &m->tri[3 * (base + 2 * k + 1)], dep, rg, zG, F, M);
-        k++;
-      }
-    }
-  }
+  /* the band scan of meshclip.c: runs of wet quads from the band sums, dry
+   * ones skipped, the quads at the (wave) surface clipped */
+  wave_ctx cx = {ws->pcum, m->ng, m->tri, xs, dep, rg, zG, F, M, sum};
+  tds_meshclip_scan(wf, m->nring, m->ng, &cx, wave_wet, wave_cut);
   for (size_t t3 = ws->nbt; t3 < m->ntri; t3++) /* end caps */
     wave_tri(xs, &m->tri[3 * t3], dep, rg, zG, F, M);
   /* the fully wet part: body-frame integrals, then turned to steady axes */

@@ -251,6 +251,30 @@ static void add_run(const tds_meshclip_bands *b, size_t t0, size_t t1, const dou
   f->a += x[16];
 }
 
+/* tds_meshclip_banded's callbacks for tds_meshclip_scan. */
+typedef struct {
+  const tds_meshclip_bands *b;
+  const double *xyz;
+  const int *tri;
+  const double *pre, *dist, *p0;
+  const tds_meshclip_plane *pl;
+  wetsum *f;
+  tds_meshclip_result *r;
+} banded_ctx;
+
+static void banded_wet(void *ctx, size_t t0, size_t t1)
+{
+  banded_ctx *c = ctx;
+  add_run(c->b, t0, t1, c->p0, c->f);
+}
+
+static void banded_cut(void *ctx, size_t t)
+{
+  banded_ctx *c = ctx;
+  one_tri(c->xyz, c->tri, c->pre, t, c->dist, c->p0, c->pl, c->f, c->r);
+  one_tri(c->xyz, c->tri, c->pre, t + 1, c->dist, c->p0, c->pl, c->f, c->r);
+}
+
 void tds_meshclip_banded(const tds_meshclip_bands *b, const double *xyz, size_t nvert,
                          const int *tri, const double *pre, size_t ntri,
                          const tds_meshclip_plane *pl, tds_meshclip_result *r)
@@ -271,38 +295,8 @@ void tds_meshclip_banded(const tds_meshclip_bands *b, const double *xyz, size_t 
     wf[v] = dist[v] > 0;
   }
   wetsum f = {0, 0, 0, 0, 0};
-  const size_t ng = b->ng;
-  for (size_t rr = 0; rr + 1 < b->nring; rr++) {
-    /* Column k of the band: vertices k of rings rr and rr + 1; quad k
-     * spans columns k and k + 1 (quad ng - 1 closes over the deck to
-     * column 0).  Runs of wet (or dry) columns are skipped in a tight loop:
-     * every quad between two wet columns is fully wet, between two dry
-     * ones dry; only the quads at the waterline are clipped. */
-    const unsigned char *w0 = wf + rr * ng, *w1 = w0 + ng;
-    const size_t base = 2 * rr * ng;
-    size_t k = 0;
-    while (k < ng) {
-      size_t k1 = k + 1 < ng ? k + 1 : 0;
-      int a = w0[k] + w1[k], b1 = w0[k1] + w1[k1];
-      if (a == 2 && b1 == 2) {
-        size_t e = k + 1; /* first column after k that is not wet */
-        while (e < ng && (w0[e] & w1[e]))
-          e++;
-        size_t end = e < ng || !(w0[0] & w1[0]) ? e - 1 : ng; /* quads k .. end-1 wet */
-        add_run(b, base + 2 * k, base + 2 * end, p0, &f);
-        k = end;
-      } else if (a == 0 && b1 == 0) {
-        size_t e = k + 1; /* first column after k that is not dry */
-        while (e < ng && !(w0[e] | w1[e]))
-          e++;
-        k = e < ng || (w0[0] | w1[0]) ? e - 1 : ng;
-      } else { /* at the waterline: triangle by triangle */
-        one_tri(xyz, tri, pre, base + 2 * k, dist, p0, pl, &f, r);
-        one_tri(xyz, tri, pre, base + 2 * k + 1, dist, p0, pl, &f, r);
-        k++;
-      }
-    }
-  }
+  banded_ctx cx = {b, xyz, tri, pre, dist, p0, pl, &f, r};
+  tds_meshclip_scan(wf, b->nring, b->ng, &cx, banded_wet, banded_cut);
   for (size_t t = b->nband_tri; t < ntri; t++) /* end caps */
     one_tri(xyz, tri, pre, t, dist, p0, pl, &f, r);
   finish(p0, &f, r);

@@ -53,4 +53,44 @@ void tds_meshclip_banded(const tds_meshclip_bands *b, const double *xyz, size_t 
                          const int *tri, const double *pre, size_t ntri,
                          const tds_meshclip_plane *pl, tds_meshclip_result *res);
 
+/* The band scan of the ring layout, for any wetness (wf: 1 per wet vertex,
+ * ring r's vertices r ng .. r ng + ng - 1): column k of band r is vertex k
+ * of rings r and r + 1, quad k spans columns k and k + 1 (quad ng - 1
+ * closes over the deck to column 0) and holds triangles 2 (r ng + k) and
+ * 2 (r ng + k) + 1.  Every quad between two wet columns is wholly wet,
+ * between two dry ones dry: wet(ctx, t0, t1) is called for each run of
+ * wet quads (triangles t0 .. t1 - 1, t0 % (2 ng) == 0 at a band's start),
+ * cut(ctx, t) for each quad at the surface (triangles t, t + 1); dry runs
+ * are skipped.  Static inline, so that the callers' callbacks inline. */
+static inline void tds_meshclip_scan(const unsigned char *wf, size_t nring, size_t ng, void *ctx,
+                                     void (*wet)(void *ctx, size_t t0, size_t t1),
+                                     void (*cut)(void *ctx, size_t t))
+{
+  for (size_t rr = 0; rr + 1 < nring; rr++) {
+    const unsigned char *w0 = wf + rr * ng, *w1 = w0 + ng;
+    const size_t base = 2 * rr * ng;
+    size_t k = 0;
+    while (k < ng) {
+      size_t k1 = k + 1 < ng ? k + 1 : 0;
+      int a = w0[k] + w1[k], b1 = w0[k1] + w1[k1];
+      if (a == 2 && b1 == 2) {
+        size_t e = k + 1; /* first column after k that is not wet */
+        while (e < ng && (w0[e] & w1[e]))
+          e++;
+        size_t end = e < ng || !(w0[0] & w1[0]) ? e - 1 : ng; /* quads k .. end-1 wet */
+        wet(ctx, base + 2 * k, base + 2 * end);
+        k = end;
+      } else if (a == 0 && b1 == 0) {
+        size_t e = k + 1; /* first column after k that is not dry */
+        while (e < ng && !(w0[e] | w1[e]))
+          e++;
+        k = e < ng || (w0[0] | w1[0]) ? e - 1 : ng;
+      } else { /* at the surface: triangle by triangle */
+        cut(ctx, base + 2 * k);
+        k++;
+      }
+    }
+  }
+}
+
 #endif
