@@ -1041,14 +1041,14 @@ static int solve_block_ne(tds_rad2d_ws *w, size_t n_mp, int par, double ka, size
   return 0;
 }
 
+/* par: the blocks to solve, bit 1 the even one (heave), bit 2 the odd one
+ * (sway, roll): see tds_rad2d_solve. */
 static int solve_symmetric(tds_rad2d_ws *w, size_t n_mp, int hf, double ka, double yc,
-                           double zc, unsigned want, double complex P0[3], double complex P1[3],
+                           double zc, int par, double complex P0[3], double complex P1[3],
                            double complex (*pm)[TDS_RAD2D_MAXCOL], double res2[3],
                            double rhs2[3], tds_error *err)
 {
-  /* the even block (heave) also when roll is wanted about yc != 0 (below) */
-  const int even = (want & TDS_RAD2D_HEAVE) || ((want & TDS_RAD2D_ROLL) && yc != 0);
-  const int odd = (want & (TDS_RAD2D_SWAY | TDS_RAD2D_ROLL)) != 0;
+  const int even = par & 1, odd = par & 2;
   const size_t n = w->n_an, h = n / 2, ncol = 2 * n_mp + 1, ldg = ncol + NRHS;
   /* spreads of the right-hand sides over all angles (heave odd: mean 0) */
   for (int kk = 0; kk < 3; kk++) {
@@ -1131,6 +1131,12 @@ int tds_rad2d_solve(tds_rad2d_ws *w, const tds_mapping *m, double omega,
   const double yc = p->yc, zc = p->zc;
   const int sym = p->method == TDS_RAD2D_FAST && is_symmetric(m, n);
   const unsigned want = p->modes ? p->modes : TDS_RAD2D_SWAY | TDS_RAD2D_HEAVE | TDS_RAD2D_ROLL;
+  /* The multipole parities (and, symmetric, the blocks) to solve: bit 1
+   * even m, for heave and for roll about yc != 0 (roll about (0, zc) minus
+   * yc heave), bit 2 odd m, for sway and roll; both on the general route. */
+  const int par = !sym ? 3
+                       : ((want & TDS_RAD2D_HEAVE) || ((want & TDS_RAD2D_ROLL) && yc != 0) ? 1 : 0) |
+                             ((want & (TDS_RAD2D_SWAY | TDS_RAD2D_ROLL)) ? 2 : 0);
   /* The contour depends on the map only: kept while the same map comes
    * back (frequency sweeps); a symmetric one is mapped on the half θ > 0
    * (reflect() makes the rest). */
@@ -1148,17 +1154,13 @@ int tds_rad2d_solve(tds_rad2d_ws *w, const tds_mapping *m, double omega,
   double complex pm[3][TDS_RAD2D_MAXCOL]; /* multipole + constant coefficients per mode */
   if (sym) {
     y_s = 0;
-    /* the blocks solve_symmetric will solve: even m for heave (also for
-     * roll about yc != 0), odd m for sway and roll */
-    const int ev = (want & TDS_RAD2D_HEAVE) || ((want & TDS_RAD2D_ROLL) && yc != 0),
-              od = (want & (TDS_RAD2D_SWAY | TDS_RAD2D_ROLL)) != 0;
-    build(w, m, hf, k, n_mp, 0.0, 0.0, zc, n / 2, (ev ? 1 : 0) | (od ? 2 : 0));
+    build(w, m, hf, k, n_mp, 0.0, 0.0, zc, n / 2, par);
     reflect(w);
-    if ((st = solve_symmetric(w, n_mp, hf, ka, yc, zc, want, P0, P1, pm, res2, rhs2, err)))
+    if ((st = solve_symmetric(w, n_mp, hf, ka, yc, zc, par, P0, P1, pm, res2, rhs2, err)))
       return st;
     goto forces;
   }
-  build(w, m, hf, k, n_mp, y_s, yc, zc, 0, 3);
+  build(w, m, hf, k, n_mp, y_s, yc, zc, 0, par);
 
   /* Spread of each right-hand side about its mean (for resid). */
   for (int kk = 0; kk < 3; kk++) {
@@ -1203,9 +1205,8 @@ forces:
      * the dipole odd: the potentials of the half θ > 0, split so, give
      * those of the mirror point as even - odd. */
     const size_t h = n / 2;
-    const int hv = (want & TDS_RAD2D_HEAVE) || ((want & TDS_RAD2D_ROLL) && yc != 0),
-              sr = (want & (TDS_RAD2D_SWAY | TDS_RAD2D_ROLL)) != 0;
-    const int solved[3] = {sr, hv, sr && (hv || yc == 0)}; /* as solve_symmetric */
+    /* the modes solved (roll about yc != 0 needs heave's block too) */
+    const int solved[3] = {par & 2, par & 1, (par & 2) && ((par & 1) || yc == 0)};
     for (size_t q = h; q < n; q++) {
       const double *prow = w->phim + q * nm;
       const size_t qm = n - 1 - q;
