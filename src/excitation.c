@@ -66,6 +66,58 @@ static double heading_sin(const tds_wave *w)
   return fabs(s) < 1e-15 ? 0.0 : s;
 }
 
+/* A contour that is its own mirror image about y = yG, to rounding (the
+ * mirror points' y summing to 2 yG, their z equal, within 1e-12 of the
+ * section's size: the waterline intercepts are interpolated from opposite
+ * ends of mirrored edges and differ in the last bits), as every section of
+ * a symmetric hull upright in head or following seas is. */
+static int mirror_exact(const tds_pt *p, size_t n, double yG)
+{
+  double size = fabs(p[0].y - p[n - 1].y), dev = 0;
+  for (size_t i = 0, j = n - 1; i < j; i++, j--) {
+    double e = fabs(p[i].y + p[j].y - 2 * yG) + fabs(p[i].z - p[j].z);
+    dev = e > dev ? e : dev;
+    size = fabs(p[i].z) > size ? fabs(p[i].z) : size;
+  }
+  if (n % 2)
+    dev = fmax(dev, 2 * fabs(p[n / 2].y - yG)), size = fmax(size, fabs(p[n / 2].z));
+  return dev <= 1e-12 * size;
+}
+
+/* Head or following seas (sin μ = 0): e^{-Kz} is real, and so is every
+ * sum; segments m0 .. m1-1 of the port-to-starboard contour.  The same
+ * arithmetic as the complex loop below with its imaginary parts (all 0)
+ * left out. */
+static void fk_real(double K, const tds_pt *p, size_t n, int rev, size_t m0, size_t m1, double yG,
+                    double zG, double out[3])
+{
+  double f0 = 0, f1 = 0, f2 = 0, e0 = 0;
+  for (size_t m = m0; m < m1; m++) {
+    const tds_pt *a = rev ? &p[n - 1 - m] : &p[m], *b = rev ? &p[n - 2 - m] : &p[m + 1];
+    double dy = b->y - a->y, dz = b->z - a->z;
+    if ((m - m0) % 64 == 0)
+      e0 = exp(-K * a->z);
+    double d = -K * dz, p1, p2, en = 0;
+    if (d * d < 0.0025) {
+      int kt = d * d < 1e-4 ? 7 : 9; /* as below */
+      p1 = PHI1[kt - 1], p2 = PHI2[kt - 1];
+      for (int k = kt - 2; k >= 0; k--)
+        p1 = PHI1[k] + d * p1, p2 = PHI2[k] + d * p2;
+    } else {
+      double e = exp(d);
+      p1 = (e - 1) / d, p2 = (e * (d - 1) + 1) / (d * d);
+      en = e0 * e;
+    }
+    double E = e0 * p1, T = e0 * p2;
+    f0 += E * dz;
+    f1 -= E * dy;
+    double c1 = (a->y - yG) * dy + (a->z - zG) * dz, c2 = dy * dy + dz * dz;
+    f2 -= c1 * E + c2 * T;
+    e0 = en != 0 ? en : e0 + d * E;
+  }
+  out[0] = f0, out[1] = f1, out[2] = f2;
+}
+
 void tds_exc_fk_contour(const tds_wave *w, double x1, const tds_pt *p, size_t n, double yG,
                         double zG, double complex f[3])
 {
@@ -73,6 +125,25 @@ void tds_exc_fk_contour(const tds_wave *w, double x1, const tds_pt *p, size_t n,
   f[0] = f[1] = f[2] = 0;
   if (n < 2)
     return;
+  if (s == 0) {
+    /* A contour symmetric about yG: the sway force and the roll moment
+     * about G vanish (n2 and ñ4 odd, the pressure even), the heave force
+     * is twice the port half's (plus a middle segment across y = yG). */
+    double r[3], c[3] = {0, 0, 0};
+    int rev = p[0].y > p[n - 1].y;
+    if (mirror_exact(p, n, yG)) {
+      size_t h = (n - 1) / 2;
+      fk_real(K, p, n, rev, 0, h, yG, zG, r);
+      if ((n - 1) % 2)
+        fk_real(K, p, n, rev, h, h + 1, yG, zG, c);
+      r[0] = 0, r[1] = 2 * r[1] + c[1], r[2] = 0;
+    } else {
+      fk_real(K, p, n, rev, 0, n - 1, yG, zG, r);
+    }
+    double complex ph = w->omega > 0 ? w->g * cexp(-I * K * x1 * cos(w->heading)) : 0;
+    f[0] = r[0] * ph, f[1] = r[1] * ph, f[2] = r[2] * ph;
+    return;
+  }
   int rev = p[0].y > p[n - 1].y; /* run from port to starboard */
   /* Real arithmetic throughout (complex products compiled without
    * -ffast-math check for NaN at every step), and the exponential at the

@@ -129,6 +129,51 @@ static void test_fk_mapped(void)
   check_rel("exc-fk-210", creal(fm[1]), -g * 2 * R, 1e-6, "long waves: f3 -> -g B (hydrostatic)");
 }
 
+/* Head seas on a contour symmetric about yG (bit for bit: the port half
+ * mirrored): the half-contour route against the full real loop (one point
+ * moved by 1e-13 m breaks the exact symmetry) and the complex loop (a
+ * heading 1e-9 rad off head seas), for an odd and an even point count. */
+static void test_fk_symmetric(void)
+{
+  const double g = 9.81, yG = 0.0, zG = 0.031;
+  tds_wave w, wo;
+  tds_error err;
+  tds_wave_init(&w, 1, 5.7, TDS_PI, 0.6, g, &err);
+  tds_wave_init(&wo, 1, 5.7, TDS_PI - 1e-9, 0.6, g, &err);
+  for (int np = 41; np <= 42; np++) {
+    tds_pt p[42], q[42];
+    int h = np / 2;
+    for (int i = 0; i < h; i++) { /* a bilge-rounded shape, port half */
+      double t = (double)i / h, yy = 0.21 * cos(0.5 * TDS_PI * t * t), zz = 0.17 * sin(0.5 * TDS_PI * t);
+      p[i].y = -yy, p[i].z = zz;
+      p[np - 1 - i].y = yy, p[np - 1 - i].z = zz;
+    }
+    if (np % 2)
+      p[h].y = 0, p[h].z = 0.17;
+    else /* the middle segment across y = 0 */
+      p[h - 1].y = -0.004, p[h].y = 0.004, p[h - 1].z = p[h].z = 0.17;
+    for (int i = 0; i < np; i++)
+      q[i] = p[i];
+    q[3].y += 1e-13;
+    double complex fs[3], fq[3], fo[3];
+    tds_exc_fk_contour(&w, 0.4, p, (size_t)np, yG, zG, fs);
+    tds_exc_fk_contour(&w, 0.4, q, (size_t)np, yG, zG, fq);
+    tds_exc_fk_contour(&wo, 0.4, p, (size_t)np, yG, zG, fo);
+    double s3 = cabs(fs[1]);
+    char id[32];
+    snprintf(id, sizeof id, "exc-fk-30%d", np % 2);
+    check_true(id, fs[0] == 0 && fs[2] == 0, "symmetric contour, head seas: sway and roll FK exactly 0 (n = %d)", np);
+    snprintf(id, sizeof id, "exc-fk-31%d", np % 2);
+    /* 1e-13 m on a 0.2 m section moves f3 by ~1e-12 relative */
+    check_abs(id, cabs(fs[1] - fq[1]) / s3, 0, 1e-11, "half-contour heave FK = full real loop");
+    snprintf(id, sizeof id, "exc-fk-32%d", np % 2);
+    /* 1e-9 rad of heading: sin μ = 1e-9 moves f3 by O(1e-9) */
+    check_abs(id, cabs(fs[1] - fo[1]) / s3, 0, 1e-8, "head-seas real route = complex route");
+    snprintf(id, sizeof id, "exc-fk-33%d", np % 2);
+    check_abs(id, (cabs(fq[0]) + cabs(fq[2])) / s3, 0, 1e-11, "full loop: sway and roll FK ~ 0");
+  }
+}
+
 static void test_spectra(void)
 {
   tds_error err;
@@ -210,6 +255,7 @@ int main(void)
   test_encounter();
   test_fk_box();
   test_fk_mapped();
+  test_fk_symmetric();
   test_spectra();
   test_rolldamp();
   return check_summary();
