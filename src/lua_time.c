@@ -394,17 +394,33 @@ static void current_row(sim_box *b, double *r)
 }
 
 /* Call the controller (if any) at the current state: fext. */
-static void call_controller(lua_State *L, sim_box *b, double fext[6])
+/* lua_call for a run's callbacks (controller, speed, progress): a Ctrl-C
+ * that the shell's hook turns into an "interrupted!" error inside one of
+ * them stops the run as one between steps does (returns 1, the error
+ * dropped); any other error goes on up unchanged. */
+static int call_or_stop(lua_State *L, int nargs, int nres)
+{
+  if (lua_pcall(L, nargs, nres, 0) == LUA_OK)
+    return 0;
+  if (!tds_interrupted)
+    lua_error(L);
+  lua_pop(L, 1);
+  return 1;
+}
+
+/* 1: stopped by Ctrl-C (call_or_stop). */
+static int call_controller(lua_State *L, sim_box *b, double fext[6])
 {
   memset(fext, 0, 6 * sizeof *fext);
   if (b->controller_ref == LUA_NOREF)
-    return;
+    return 0;
   double r[ROW];
   current_row(b, r);
   lua_rawgeti(L, LUA_REGISTRYINDEX, b->controller_ref);
   lua_pushnumber(L, r[0]);
   push_state_row(L, r);
-  lua_call(L, 2, 1);
+  if (call_or_stop(L, 2, 1))
+    return 1;
   if (lua_istable(L, -1)) {
     int t = lua_gettop(L);
     for (int j = 0; j < 6; j++)
@@ -414,16 +430,19 @@ static void call_controller(lua_State *L, sim_box *b, double fext[6])
                luaL_typename(L, -1));
   }
   lua_pop(L, 1);
+  return 0;
 }
 
-static void prepare_speed(lua_State *L, sim_box *b, double t1)
+/* 1: stopped by Ctrl-C (call_or_stop). */
+static int prepare_speed(lua_State *L, sim_box *b, double t1)
 {
   if (b->speed_ref == LUA_NOREF)
-    return;
+    return 0;
   b->u_now = b->u_next;
   lua_rawgeti(L, LUA_REGISTRYINDEX, b->speed_ref);
   lua_pushnumber(L, t1);
-  lua_call(L, 1, 1);
+  if (call_or_stop(L, 1, 1))
+    return 1;
   int ok;
   double u = lua_tonumberx(L, -1, &ok);
   lua_pop(L, 1);
@@ -431,6 +450,7 @@ static void prepare_speed(lua_State *L, sim_box *b, double t1)
     luaL_error(L, "speed function: finite number expected at t = %f", t1);
   b->u_next = u;
   b->t_next = t1;
+  return 0;
 }
 
 /* n steps; returns the number done (stops on Ctrl-C). */
@@ -447,7 +467,9 @@ static lua_Integer do_steps(lua_State *L, sim_box *b, lua_Integer n, int progres
   int pidx = lua_gettop(L);
   lua_Integer i;
   for (i = 0; i < n; i++) {
-    if (tds_interrupted) {
+    double fext[6];
+    if (tds_interrupted || call_controller(L, b, fext) ||
+        prepare_speed(L, b, tds_td_state(b->td)->t + b->o.dt)) {
       /* Ctrl-C: stop here and return what ran.  The interrupt is consumed
        * (flag and the shell's pending hook cleared), so the caller gets the
        * simulation rather than an "interrupted!" error; a second Ctrl-C
@@ -457,9 +479,6 @@ static lua_Integer do_steps(lua_State *L, sim_box *b, lua_Integer n, int progres
       lua_sethook(L, NULL, 0, 0);
       break;
     }
-    double fext[6];
-    call_controller(L, b, fext);
-    prepare_speed(L, b, tds_td_state(b->td)->t + b->o.dt);
     tds_error err;
     if (tds_td_step(b->td, fext, &err))
       return tdslua_error(L, &err);
@@ -470,7 +489,13 @@ static lua_Integer do_steps(lua_State *L, sim_box *b, lua_Integer n, int progres
       lua_pushinteger(L, i + 1);
       lua_pushinteger(L, n);
       lua_pushliteral(L, "time domain");
-      lua_call(L, 3, 0);
+      if (call_or_stop(L, 3, 0)) { /* this step is kept */
+        i++;
+        b->interrupted = 1;
+        tds_interrupted = 0;
+        lua_sethook(L, NULL, 0, 0);
+        break;
+      }
     }
   }
   if (have_progress)

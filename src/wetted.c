@@ -60,6 +60,9 @@ struct tds_wetted_ws {
   double *rlo, *rhi;    /* per attitude: N'.x' range of each ring */
   double *pmin, *smax;  /* prefix min of rlo, suffix max of rhi */
   double dcap[2];       /* N'.x' of the fore and aft cap centroids */
+  int mirror;           /* ring vertex (r, ng-1-k) is the mirror image (y -> -y) of (r, k),
+                         * the quads' diagonals mirrored too */
+  int sym_att;          /* the current attitude keeps that symmetry (see mirror_arc) */
   /* per attitude */
   tds_frame f;
   double N[3];
@@ -399,6 +402,20 @@ int tds_wetted_ws_create(const tds_wetted_geom *g, tds_wetted_ws **out, tds_erro
         }
     }
     w->bands = 1;
+    /* Port-starboard mirror symmetry of the rings, exactly (the hull room
+     * builds the port half as the starboard one's image), and of the
+     * quads' diagonals: quad k's mirror is quad ng-2-k, its diagonal the
+     * other way (the keel quad nw-1 and the deck quad ng-1 are their own
+     * mirror images: planar trapezoids, whichever the diagonal). */
+    int mir = ngv % 2 == 0;
+    for (size_t v = 0; mir && v < nr * ngv; v++) {
+      size_t r = v / ngv, k = v % ngv, u = r * ngv + (ngv - 1 - k);
+      const double *a = &m->xyz[3 * v], *b = &m->xyz[3 * u];
+      mir = a[0] == b[0] && a[1] == -b[1] && a[2] == b[2];
+    }
+    for (size_t k = 0; mir && k + 1 < ngv / 2; k++)
+      mir = dg[ngv - 2 - k] == 1 - dg[k];
+    w->mirror = mir;
   }
 
   double xlo = INFINITY, xhi = -INFINITY, ext = 0;
@@ -617,6 +634,11 @@ static void new_attitude(tds_wetted_ws *w, const double xi[6])
 {
   tds_attitude_frame(xi, &w->f);
   w->N[0] = w->f.r[0], w->N[1] = w->f.r[1], w->N[2] = w->f.r[2]; /* (4.3) */
+  /* y -> -y in the body gives y -> -y in the section, z and N'.x' kept:
+   * no roll, yaw or sway (the rotation's y row and column zero off the
+   * diagonal, no sideways shift) */
+  const double *rr = w->f.r;
+  w->sym_att = rr[1] == 0 && rr[3] == 0 && rr[5] == 0 && rr[7] == 0 && w->f.t[1] == 0;
   if (++w->astamp == 0) {
     memset(w->gstamp, 0, w->ngroup * sizeof *w->gstamp);
     w->astamp = 1;
@@ -802,11 +824,10 @@ static long find_band(const tds_wetted_ws *w, double c, int tie)
  * wholly +, every ring behind wholly -, the caps on those sides, and along
  * every column k the sides fall at most once from + to -, then the + and -
  * parts of the hull surface are each connected, so (the surface being a
- * sphere) their common boundary is one loop: walk it from column 0 and skip
- * the search for other loops.  Returns 1 after walking (*shortcut = 2), -1
- * out of memory, 0 to fall back to the search. */
-static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_t glast, size_t nbox,
-                       int *shortcut)
+ * sphere) their common boundary is one loop.  Columns 0 .. kn-1 are
+ * checked (kn = ng, or ng/2 when the other half is their mirror image). */
+static int one_loop_layout(const tds_wetted_ws *w, double c, int tie, size_t gfirst, size_t glast,
+                           size_t nbox, size_t kn)
 {
   if (!w->bands || w->opts.walk_only || !(w->N[0] > 0) || gfirst == 0 || glast >= w->nring ||
       glast - gfirst + 1 != nbox)
@@ -822,9 +843,22 @@ static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_
 #undef ALLMINUS
   const unsigned char *sd = w->side;
   for (size_t r = ra; r < rb; r++)
-    for (size_t k = 0; k < ng; k++)
+    for (size_t k = 0; k < kn; k++)
       if (sd[r * ng + k] < sd[(r + 1) * ng + k])
         return 0;
+  return 1;
+}
+
+/* The one loop of one_loop_layout, walked from column 0 without the search
+ * for other loops.  Returns 1 after walking (*shortcut = 2), -1 out of
+ * memory, 0 to fall back to the search. */
+static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_t glast, size_t nbox,
+                       int *shortcut)
+{
+  if (!one_loop_layout(w, c, tie, gfirst, glast, nbox, w->ng))
+    return 0;
+  const unsigned char *sd = w->side;
+  size_t ra = gfirst - 1, rb = glast, ng = w->ng;
   size_t r = ra;
   while (r < rb && !(sd[r * ng] && !sd[(r + 1) * ng]))
     r++;
@@ -844,6 +878,37 @@ static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_
   return 1;
 }
 
+/* Vertex sides for the groups the plane can reach (their boxes hold c):
+ * |d| <= eps counts as on the plane (a vertex placed on it up to rounding,
+ * e.g. a cap centroid) and goes to the side tie says, a consistent
+ * symbolic perturbation of the plane.  The groups with both sides go to
+ * w->cand; returns their number, with the first and last group reached
+ * and how many were. */
+static size_t classify(tds_wetted_ws *w, double c, int tie, size_t *gfirst, size_t *glast,
+                       size_t *nbox)
+{
+  size_t nc = 0;
+  *gfirst = w->ngroup, *glast = 0, *nbox = 0;
+  double lo = c - w->eps, hi = c + w->eps;
+  for (size_t g = 0; g < w->ngroup; g++)
+    if (w->glo[g] <= c && c <= w->ghi[g]) {
+      if (*gfirst == w->ngroup)
+        *gfirst = g;
+      *glast = g, (*nbox)++;
+      ensure_D(w, g);
+      unsigned np = 0, nv = (unsigned)(w->gv0[g + 1] - w->gv0[g]);
+      for (size_t q = w->gv0[g]; q < w->gv0[g + 1]; q++) {
+        double d = w->D[w->gv[q]];
+        unsigned char sd = d > hi || (tie && d >= lo);
+        w->side[w->gv[q]] = sd;
+        np += sd;
+      }
+      if (np != 0 && np != nv) /* else no triangle of the group is cut */
+        w->cand[nc++] = (int)g;
+    }
+  return nc;
+}
+
 static int cut_loops(tds_wetted_ws *w, double c, int tie, int *shortcut)
 {
   *shortcut = 0;
@@ -860,27 +925,7 @@ static int cut_loops(tds_wetted_ws *w, double c, int tie, int *shortcut)
     *shortcut = 1;
     return band_loop(w, (size_t)band, c);
   }
-  size_t nc = 0, gfirst = w->ngroup, glast = 0, nbox = 0;
-  /* Vertex sides.  |d| <= eps counts as on the plane (a vertex placed on it
-   * up to rounding, e.g. a cap centroid) and goes to the side tie says: a
-   * consistent symbolic perturbation of the plane. */
-  double lo = c - w->eps, hi = c + w->eps;
-  for (size_t g = 0; g < w->ngroup; g++)
-    if (w->glo[g] <= c && c <= w->ghi[g]) {
-      if (gfirst == w->ngroup)
-        gfirst = g;
-      glast = g, nbox++;
-      ensure_D(w, g);
-      unsigned np = 0, nv = (unsigned)(w->gv0[g + 1] - w->gv0[g]);
-      for (size_t q = w->gv0[g]; q < w->gv0[g + 1]; q++) {
-        double d = w->D[w->gv[q]];
-        unsigned char sd = d > hi || (tie && d >= lo);
-        w->side[w->gv[q]] = sd;
-        np += sd;
-      }
-      if (np != 0 && np != nv) /* else no triangle of the group is cut */
-        w->cand[nc++] = (int)g;
-    }
+  size_t gfirst, glast, nbox, nc = classify(w, c, tie, &gfirst, &glast, &nbox);
   int one = nc ? single_loop(w, c, tie, gfirst, glast, nbox, shortcut) : 0;
   if (one)
     return one > 0 ? TDS_OK : TDS_ENOMEM;
@@ -1227,6 +1272,22 @@ static size_t clean(tds_pt *p, size_t n, double tol, int closed)
   for (size_t i = 0; i < n; i++) {
     tds_pt q = p[i];
     int last = !closed && i == n - 1;
+    if (m >= 2) {
+      /* the common case in one go: q neither a duplicate of p[m-1] nor
+       * the end of a spike (u.v >= 0 fails backtrack's first test) nor in
+       * line (inline_point's test, same u, v): pushed.  Else the general
+       * steps below, which repeat these tests. */
+      tds_pt a = p[m - 2], b = p[m - 1];
+      double uy = b.y - a.y, uz = b.z - a.z, vy = q.y - b.y, vz = q.z - b.z;
+      double vv = vy * vy + vz * vz, dot = uy * vy + uz * vz;
+      if (vv > t2 && dot > 0) {
+        double cr = uy * vz - uz * vy, wy = q.y - a.y, wz = q.z - a.z;
+        if (!(cr * cr <= t2 * (wy * wy + wz * wz))) {
+          p[m++] = q;
+          continue;
+        }
+      }
+    }
     if (m >= 1 && dist2(q, p[m - 1]) <= t2) {
       if (last && m >= 2)
         p[m - 1] = q;
@@ -1291,6 +1352,132 @@ static void set_dry(tds_section *out, tds_section *hyd, tds_wetted_info *info, u
   info->hydro_angle = info->hydro_y = info->hydro_z = 0;
 }
 
+/* ------------------------------------------------------ the mirror half */
+
+/* The cut of edge a-b (opposite sides) in the section plane, interpolated
+ * from its + end as the walk does (4.6), (4.4). */
+static tds_pt edge_cut(const tds_wetted_ws *w, size_t a, size_t b, double c)
+{
+  if (!w->side[a]) {
+    size_t t = a;
+    a = b, b = t;
+  }
+  double da = w->D[a] - c, db = w->D[b] - c;
+  double s = da / (da - db);
+  s = s < 0 ? 0 : s > 1 ? 1 : s;
+  const double *xa = &w->xyz[3 * a], *xb = &w->xyz[3 * b];
+  double xp[3] = {xa[0] + s * (xb[0] - xa[0]), xa[1] + s * (xb[1] - xa[1]),
+                  xa[2] + s * (xb[2] - xa[2])};
+  tds_pt q;
+  steady_yz(&w->f, xp, &q.y, &q.z);
+  q.z -= w->h_g;
+  return q;
+}
+
+/* A symmetric hull at a symmetric attitude (w->mirror, w->sym_att) in calm
+ * water, the plane cutting one loop over consecutive ring bands
+ * (one_loop_layout): the loop is its own mirror image, so only the half
+ * from column 0 (a deck edge) to column nw-1 (beside the keel) is cut,
+ * quad column by quad column (in quad column k the cut runs from the
+ * crossing of column k through the bands to that of column k+1: the ring
+ * edges between, and each band's diagonal where its ends differ in side),
+ * and clipped; the wetted arc is that half's wet part and its mirror image
+ * (the keel quad's diagonal point is left out: that quad is a planar
+ * trapezoid, the point lies on the chord and the cleaning drops it).
+ * Handled only when the half is dry at the deck edge, wet at the keel
+ * with one waterline crossing between (the deck then stays dry).  Returns
+ * 1 with the arc in w->ap / w->arcs[0], 0 to take the general route, -1
+ * out of memory. */
+static int mirror_arc(tds_wetted_ws *w, double c, int tie)
+{
+  /* the groups reached, from their boxes; the sides of the half's ring
+   * vertices only (classify's test, ensure_D's dot product) */
+  size_t gfirst = w->ngroup, glast = 0, nbox = 0;
+  for (size_t g = 0; g < w->ngroup; g++)
+    if (w->glo[g] <= c && c <= w->ghi[g]) {
+      if (gfirst == w->ngroup)
+        gfirst = g;
+      glast = g, nbox++;
+    }
+  const size_t ng = w->ng, nw = ng / 2;
+  if (gfirst == w->ngroup || gfirst == 0 || glast >= w->nring)
+    return 0;
+  const size_t ra = gfirst - 1, rb = glast;
+  {
+    const double lo = c - w->eps, hi = c + w->eps, *N = w->N, *x = w->xyz;
+    for (size_t r = ra; r <= rb; r++)
+      for (size_t v = r * ng; v < r * ng + nw; v++) {
+        double d = N[0] * x[3 * v] + N[1] * x[3 * v + 1] + N[2] * x[3 * v + 2];
+        w->D[v] = d;
+        w->side[v] = d > hi || (tie && d >= lo);
+      }
+  }
+  if (!one_loop_layout(w, c, tie, gfirst, glast, nbox, nw))
+    return 0;
+  const unsigned char *sd = w->side;
+  size_t need = nw * (2 * (rb - ra) + 3) + 4;
+  if (need > w->lcap && loop_reserve(w, need) != TDS_OK)
+    return -1;
+  tds_pt *H = w->lp;
+  size_t h = 0, ek = 0;
+  for (size_t k = 0; k < nw; k++) { /* crossing of column k: the + ring before the - one */
+    size_t e = ra;
+    while (e < rb && !(sd[e * ng + k] && !sd[(e + 1) * ng + k]))
+      e++;
+    if (e == rb)
+      return 0;
+    if (k > 0) { /* quad column k-1, from band ek to band e */
+      size_t q = k - 1, r = ek;
+      for (;;) {
+        size_t a = r * ng + q, b = (r + 1) * ng + q + 1; /* diagonal, type 0 */
+        if (w->diag[q])
+          a = r * ng + q + 1, b = (r + 1) * ng + q;
+        if (sd[a] != sd[b])
+          H[h++] = edge_cut(w, a, b, c);
+        if (r == e)
+          break;
+        size_t rr = e > ek ? r + 1 : r; /* the ring edge into the next band */
+        H[h++] = edge_cut(w, rr * ng + q, rr * ng + q + 1, c);
+        r = e > ek ? r + 1 : r - 1;
+      }
+    }
+    H[h++] = edge_cut(w, e * ng + k, (e + 1) * ng + k, c);
+    ek = e;
+  }
+  /* calm water: wet where z > 0, as clip_loop */
+  if (!(H[0].z <= 0) || !(H[h - 1].z > 0))
+    return 0;
+  size_t i0 = 0;
+  for (size_t j = 1; j < h; j++)
+    if ((H[j - 1].z > 0) != (H[j].z > 0)) {
+      if (i0)
+        return 0; /* more than one crossing: the general route */
+      i0 = j;
+    }
+  size_t m = 2 * (h - i0 + 1);
+  int ok = 1;
+  GROW(w->ap, w->acap, m, ok);
+  GROW(w->arcs, w->arccap, 1, ok);
+  if (!ok)
+    return -1;
+  tds_pt *o = w->ap;
+  double fp = H[i0 - 1].z, fq = H[i0].z, u = fp / (fp - fq);
+  o[0].y = H[i0 - 1].y + u * (H[i0].y - H[i0 - 1].y);
+  o[0].z = 0.0;
+  for (size_t j = i0; j < h; j++)
+    o[1 + j - i0] = H[j];
+  for (size_t j = 0; j < m / 2; j++) {
+    o[m - 1 - j].y = -o[j].y;
+    o[m - 1 - j].z = o[j].z;
+  }
+  w->an = m;
+  w->narc = 1;
+  arc_rec *ar = &w->arcs[0];
+  ar->start = 0, ar->n = m, ar->seg = 0, ar->area = 0, ar->closed = 0;
+  w->nl = 1;
+  return 1;
+}
+
 /* One equivalent section: plane N'.x' = c, steady x1 = x1. */
 static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wave, double t,
                       long ring, tds_section *out, tds_section *hyd, tds_wetted_info *info)
@@ -1303,18 +1490,27 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
   memset(info, 0, sizeof *info);
   info->x1 = x1;
   out->x = x1 + w->lcg;
-  if ((ring >= 0 ? ring_loop(w, (size_t)ring) : cut_loops(w, c, tie, &info->shortcut)) != TDS_OK)
+  int half = ring < 0 && w->mirror && w->sym_att && !s.wave && !w->opts.walk_only
+                 ? mirror_arc(w, c, tie)
+                 : 0;
+  if (half < 0)
     return TDS_ENOMEM;
+  if (half) {
+    info->shortcut = 3;
+  } else {
+    if ((ring >= 0 ? ring_loop(w, (size_t)ring) : cut_loops(w, c, tie, &info->shortcut)) != TDS_OK)
+      return TDS_ENOMEM;
+    w->an = 0;
+    w->narc = 0;
+  }
   info->loops = w->nl;
-  w->an = 0;
-  w->narc = 0;
   /* Orientation.  In triangle t the walk runs from the entry edge (- -> +)
    * to the exit edge (+ -> -), i.e. along n x N' (n the outward normal): the
    * loops are clockwise seen from forward (+x1), which in the right-handed
    * (y, z down) section plane is a NEGATIVE shoelace area for material, the
    * sense of a contour from port round the keel to starboard. */
   const double sgn = -1.0;
-  for (size_t l = 0; l < w->nl; l++)
+  for (size_t l = 0; !half && l < w->nl; l++)
     if (clip_loop(w, l, &s) != TDS_OK)
       return TDS_ENOMEM;
   /* the pieces and the largest (one arc: nothing to choose; its area is

@@ -151,7 +151,10 @@ typedef struct {
   double hydro_angle;      /* α of the hydrodynamic contour, rad */
   double hydro_y, hydro_z; /* chord midpoint (pivot), section coordinates, m */
   int shortcut;            /* diagnostic: 1 ring-band loop, 2 single loop walked without
-                            * searching for others, 0 general search */
+                            * searching for others, 3 mirror half (a symmetric hull at a
+                            * symmetric attitude in calm water: the port half cut and
+                            * clipped, the starboard half its mirror image), 0 general
+                            * search */
 } tds_wetted_info;
 
 /* Workspace for hull h (borrowed: h must outlive it); NULL if out of memory

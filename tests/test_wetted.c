@@ -1162,18 +1162,96 @@ static void test_api(const tds_hull *h)
       tds_wetted_sections(w, xi, NULL, 0, &sec, NULL, &inf, &e);
       tds_wetted_sections(w2, xi, NULL, 0, &s2, NULL, &i2, &e);
       for (size_t i = 0; i < nsec; i++) {
-        used += inf[i].shortcut, walked += !i2[i].shortcut;
+        walked += !i2[i].shortcut;
+        if (inf[i].shortcut == 3) /* the mirror route: to rounding, test_mirror */
+          continue;
+        used += inf[i].shortcut == 1 || inf[i].shortcut == 2;
         same2 &= sec[i].n == s2[i].n && sec[i].flags == s2[i].flags && inf[i].props.area == i2[i].props.area;
         for (size_t q = 0; same2 && q < sec[i].n; q++)
           same2 = sec[i].p[q].y == s2[i].p[q].y && sec[i].p[q].z == s2[i].p[q].z;
       }
     }
     check_true("wetted-api-130", same2 && used > 0 && walked == 4 * (int)nsec,
-               "ring-band shortcut (taken %d times) = general mesh walk (4 attitudes, bit for bit)", used);
+               "ring-band and single-loop shortcuts (taken %d times) = general mesh walk (4 attitudes, bit for bit)", used);
     tds_wetted_ws_free(w2);
   }
   tds_section_release(&one);
   tds_wetted_ws_free(w);
+}
+
+/* The mirror-half route (a symmetric hull at a symmetric attitude, calm
+ * water: half the loop cut and clipped, the wet arc completed by its
+ * mirror image) against the general walk (walk_only), over heave and
+ * trim from dry to deck-immersed: the same points to rounding (the two
+ * interpolate the waterline intercept from opposite ends of the edge:
+ * a few ulps of Lpp, 1e-12 Lpp allowed), the same point counts, flags and
+ * areas; it declines where the deck edge immerses or the keel is dry, and
+ * for any roll, yaw or sway. */
+static void test_mirror(const char *path)
+{
+  tds_hull *h = load(path);
+  if (!h)
+    return;
+  tds_wetted_ws *w = tds_wetted_ws_new(h), *w2 = tds_wetted_ws_new(h);
+  if (!w || !w2) {
+    check_true("wetted-mirror-000", 0, "%s: workspaces", path);
+    tds_wetted_ws_free(w), tds_wetted_ws_free(w2);
+    tds_hull_free(h);
+    return;
+  }
+  tds_wetted_opts o;
+  tds_wetted_opts_default(&o);
+  o.walk_only = 1;
+  tds_wetted_set_opts(w2, &o);
+  const double L = tds_hull_lpp(h), T = tds_hull_loading(h)->draught;
+  size_t ns = tds_wetted_nsections(w);
+  int taken = 0, declined = 0, same = 1, other = 0;
+  double worst = 0, warea = 0;
+  tds_error e;
+  for (int pi = -8; pi <= 8; pi += 2)
+    for (int hv = -6; hv <= 6; hv++) {
+      double xi[6];
+      deg(xi, 0, 0, hv * 0.25 * T, 0, pi * 1.25, 0);
+      const tds_section *s1, *s2;
+      const tds_wetted_info *i1, *i2;
+      tds_wetted_sections(w, xi, NULL, 0, &s1, NULL, &i1, &e);
+      tds_wetted_sections(w2, xi, NULL, 0, &s2, NULL, &i2, &e);
+      for (size_t i = 0; i < ns; i++) {
+        taken += i1[i].shortcut == 3;
+        declined += i1[i].shortcut != 3 && i1[i].pieces > 0;
+        if (s1[i].n != s2[i].n || s1[i].flags != s2[i].flags) {
+          same = 0;
+          continue;
+        }
+        for (size_t q = 0; q < s1[i].n; q++)
+          worst = fmax(worst, fabs(s1[i].p[q].y - s2[i].p[q].y) + fabs(s1[i].p[q].z - s2[i].p[q].z));
+        if (i2[i].props.area > 0)
+          warea = fmax(warea, fabs(i1[i].props.area / i2[i].props.area - 1));
+      }
+    }
+  /* asymmetric attitudes never take it */
+  static const double asym[3][3] = {{1e-6, 0, 0}, {0, 0, 1e-6}, {0, 1e-9, 0}};
+  for (int k = 0; k < 3; k++) {
+    double xi[6];
+    deg(xi, 0, asym[k][1], 0.01 * T, asym[k][0], 2, asym[k][2]);
+    const tds_wetted_info *i1;
+    tds_wetted_sections(w, xi, NULL, 0, NULL, NULL, &i1, &e);
+    for (size_t i = 0; i < ns; i++)
+      other += i1[i].shortcut == 3;
+  }
+  char id[64];
+  snprintf(id, sizeof id, "wetted-mirror-%s-1", strstr(path, "box") ? "box" : strstr(path, "wig") ? "wigley" : "s60");
+  check_true(id, same && taken > 0 && declined > 0,
+             "%s: mirror route (taken %d, declined %d) = general walk: same counts and flags", path, taken, declined);
+  id[strlen(id) - 1] = '2';
+  check_abs(id, worst / L, 0, 1e-12, "mirror route = general walk: points (sum |dy|+|dz| / Lpp)");
+  id[strlen(id) - 1] = '3';
+  check_abs(id, warea, 0, 1e-12, "mirror route = general walk: sectional areas (relative)");
+  id[strlen(id) - 1] = '4';
+  check_true(id, other == 0, "%s: roll, yaw or sway of 1e-6 rad / 1e-9 m: general route (%d mirror)", path, other);
+  tds_wetted_ws_free(w);
+  tds_wetted_ws_free(w2);
+  tds_hull_free(h);
 }
 
 int main(void)
@@ -1199,5 +1277,8 @@ int main(void)
   test_sweep("hulls/box.hull");
   test_sweep("hulls/wigley.hull");
   test_sweep("hulls/series60.hull");
+  test_mirror("hulls/box.hull");
+  test_mirror("hulls/wigley.hull");
+  test_mirror("hulls/series60.hull");
   return check_summary();
 }
