@@ -173,12 +173,53 @@ void tds_meshclip(const double *xyz, size_t nvert, const int *tri, const double 
 struct tds_meshclip_bands {
   size_t nring, ng, nband_tri; /* 2 ng triangles per band, nring - 1 bands first */
   double *cum;                 /* NB per band triangle: sums from the band's first triangle */
+  int mirror;                  /* ring vertex (r, ng-1-k) is (r, k) with y -> -y, and quad
+                                * ng-2-k is quad k's mirror image, diagonal included */
 };
+
+/* The diagonal of quad k of band r: the two vertices its triangles share. */
+static void quad_diag(const int *tri, size_t r, size_t ng, size_t k, int d[2])
+{
+  const int *a = &tri[3 * (2 * (r * ng + k))], *b = a + 3;
+  int n = 0;
+  for (int i = 0; i < 3 && n < 2; i++)
+    for (int j = 0; j < 3; j++)
+      if (a[i] == b[j]) {
+        d[n++] = a[i];
+        break;
+      }
+  if (n < 2)
+    d[0] = d[1] = -1;
+}
+
+static int mesh_mirrored(const double *xyz, const int *tri, size_t nring, size_t ng)
+{
+  if (ng % 2)
+    return 0;
+  for (size_t v = 0; v < nring * ng; v++) {
+    size_t r = v / ng, k = v % ng, u = r * ng + (ng - 1 - k);
+    const double *a = &xyz[3 * v], *b = &xyz[3 * u];
+    if (!(a[0] == b[0] && a[1] == -b[1] && a[2] == b[2]))
+      return 0;
+  }
+  for (size_t r = 0; r + 1 < nring; r++)
+    for (size_t k = 0; k + 1 < ng / 2; k++) {
+      int d[2], e[2];
+      quad_diag(tri, r, ng, k, d);
+      quad_diag(tri, r, ng, ng - 2 - k, e);
+      if (d[0] < 0 || e[0] < 0)
+        return 0;
+      int m0 = (int)((size_t)d[0] / ng * ng + (ng - 1 - (size_t)d[0] % ng));
+      int m1 = (int)((size_t)d[1] / ng * ng + (ng - 1 - (size_t)d[1] % ng));
+      if (!((m0 == e[0] && m1 == e[1]) || (m0 == e[1] && m1 == e[0])))
+        return 0;
+    }
+  return 1;
+}
 
 tds_meshclip_bands *tds_meshclip_bands_new(const double *xyz, size_t nvert, const int *tri,
                                            const double *pre, size_t ntri, size_t nring, size_t ng)
 {
-  (void)xyz;
   if (!pre || nring < 2 || ng < 3 || ntri < 2 * (nring - 1) * ng)
     return NULL;
   size_t nbt = 2 * (nring - 1) * ng;
@@ -203,6 +244,7 @@ tds_meshclip_bands *tds_meshclip_bands_new(const double *xyz, size_t nvert, cons
   if (!b)
     return NULL;
   b->nring = nring, b->ng = ng, b->nband_tri = nbt;
+  b->mirror = nvert >= nring * ng + 2 && mesh_mirrored(xyz, tri, nring, ng);
   b->cum = malloc(nbt * NB * sizeof *b->cum);
   if (!b->cum) {
     free(b);
@@ -275,6 +317,21 @@ static void banded_cut(void *ctx, size_t t)
   one_tri(c->xyz, c->tri, c->pre, t + 1, c->dist, c->p0, c->pl, c->f, c->r);
 }
 
+/* Add 2 h + s into s (the half's integrals twice, the rest once). */
+static void add_twice(const wetsum *fh, const tds_meshclip_result *rh, wetsum *f,
+                      tds_meshclip_result *r)
+{
+  f->v += 2 * fh->v, f->m0 += 2 * fh->m0, f->m1 += 2 * fh->m1, f->m2 += 2 * fh->m2;
+  f->a += 2 * fh->a;
+  r->volume += 2 * rh->volume;
+  for (int d = 0; d < 3; d++)
+    r->mom[d] += 2 * rh->mom[d];
+  r->wetted_area += 2 * rh->wetted_area;
+  r->wpa += 2 * rh->wpa, r->wu += 2 * rh->wu, r->wv += 2 * rh->wv;
+  r->wuu += 2 * rh->wuu, r->wuv += 2 * rh->wuv, r->wvv += 2 * rh->wvv;
+  r->ncut += 2 * rh->ncut;
+}
+
 void tds_meshclip_banded(const tds_meshclip_bands *b, const double *xyz, size_t nvert,
                          const int *tri, const double *pre, size_t ntri,
                          const tds_meshclip_plane *pl, tds_meshclip_result *r)
@@ -289,15 +346,61 @@ void tds_meshclip_banded(const tds_meshclip_bands *b, const double *xyz, size_t 
   double *dist = pl->dist;
   const double n0 = n[0], n1 = n[1], n2 = n[2], c = pl->c;
   unsigned char *wf = pl->wet;
-  for (size_t v = 0; v < nvert; v++) {
-    const double *x = &xyz[3 * v];
-    dist[v] = n0 * x[0] + n1 * x[1] + n2 * x[2] - c;
-    wf[v] = dist[v] > 0;
+  /* A plane that keeps the mirror symmetry (normal in the x-z plane, the
+   * lid's u axis too and its v axis along y, origin on y = 0): the port
+   * half's quads 0 .. ng/2 - 2 count twice, the keel and deck quads (their
+   * own mirror images) and the caps once, and the integrals odd in y
+   * (∫y dV, ∫v, ∫uv) are 0. */
+  const int half = b->mirror && n1 == 0 &&
+                   (!pl->eu || (pl->eu[1] == 0 && pl->ev[0] == 0 && pl->ev[2] == 0 && pl->o[1] == 0));
+  const size_t ng = b->ng, nw = ng / 2, nrv = b->nring * ng;
+  if (half) {
+    for (size_t r0 = 0; r0 < nrv; r0 += ng)
+      for (size_t v = r0; v < r0 + nw; v++) {
+        const double *x = &xyz[3 * v];
+        double d = n0 * x[0] + n1 * x[1] + n2 * x[2] - c;
+        size_t u = r0 + ng - 1 - (v - r0);
+        dist[v] = dist[u] = d;
+        wf[v] = wf[u] = d > 0;
+      }
+    for (size_t v = nrv; v < nvert; v++) {
+      const double *x = &xyz[3 * v];
+      dist[v] = n0 * x[0] + n1 * x[1] + n2 * x[2] - c;
+      wf[v] = dist[v] > 0;
+    }
+  } else {
+    for (size_t v = 0; v < nvert; v++) {
+      const double *x = &xyz[3 * v];
+      dist[v] = n0 * x[0] + n1 * x[1] + n2 * x[2] - c;
+      wf[v] = dist[v] > 0;
+    }
   }
   wetsum f = {0, 0, 0, 0, 0};
   banded_ctx cx = {b, xyz, tri, pre, dist, p0, pl, &f, r};
-  tds_meshclip_scan(wf, b->nring, b->ng, &cx, banded_wet, banded_cut);
+  if (half) {
+    wetsum fh = {0, 0, 0, 0, 0};
+    tds_meshclip_result rh;
+    memset(&rh, 0, sizeof rh);
+    banded_ctx ch = {b, xyz, tri, pre, dist, p0, pl, &fh, &rh};
+    tds_meshclip_scan_cols(wf, b->nring, ng, 0, nw - 1, &ch, banded_wet, banded_cut);
+    add_twice(&fh, &rh, &f, r);
+    for (size_t rr = 0; rr + 1 < b->nring; rr++) { /* keel quad nw-1, deck quad ng-1 */
+      const size_t qs[2] = {nw - 1, ng - 1};
+      for (int j = 0; j < 2; j++) {
+        size_t q = qs[j], q1 = q + 1 < ng ? q + 1 : 0, t = 2 * (rr * ng + q);
+        int nwet = wf[rr * ng + q] + wf[rr * ng + q1] + wf[(rr + 1) * ng + q] + wf[(rr + 1) * ng + q1];
+        if (nwet == 4)
+          add_run(b, t, t + 2, p0, &f);
+        else if (nwet)
+          banded_cut(&cx, t);
+      }
+    }
+  } else {
+    tds_meshclip_scan(wf, b->nring, b->ng, &cx, banded_wet, banded_cut);
+  }
   for (size_t t = b->nband_tri; t < ntri; t++) /* end caps */
     one_tri(xyz, tri, pre, t, dist, p0, pl, &f, r);
   finish(p0, &f, r);
+  if (half) /* odd in y */
+    r->mom[1] = 0, r->wv = 0, r->wuv = 0;
 }

@@ -44,7 +44,12 @@ void tds_meshclip_precompute(const double *xyz, const int *tri, size_t ntri, dou
  * results as tds_meshclip to rounding (~1e-15 relative).
  * tds_meshclip_bands_new checks the layout: NULL if the mesh is not laid
  * out so (or pre is NULL, or out of memory); tds_meshclip_banded with NULL
- * bands is tds_meshclip.  17 doubles per band triangle. */
+ * bands is tds_meshclip.  17 doubles per band triangle.  A mesh that is
+ * its own mirror image in y (vertices and quad diagonals: checked once) cut
+ * by a plane that keeps the symmetry (n_y = 0; lid axes u in the x-z plane,
+ * v along y, origin at y = 0) is summed over the port half's quads twice,
+ * the keel and deck quads and the caps once, and its integrals odd in y
+ * (mom[1], wv, wuv) are returned as exactly 0. */
 typedef struct tds_meshclip_bands tds_meshclip_bands;
 tds_meshclip_bands *tds_meshclip_bands_new(const double *xyz, size_t nvert, const int *tri,
                                            const double *pre, size_t ntri, size_t nring, size_t ng);
@@ -86,6 +91,38 @@ static inline void tds_meshclip_scan(const unsigned char *wf, size_t nring, size
           e++;
         k = e < ng || (w0[0] | w1[0]) ? e - 1 : ng;
       } else { /* at the surface: triangle by triangle */
+        cut(ctx, base + 2 * k);
+        k++;
+      }
+    }
+  }
+}
+
+/* The same scan over quads q0 .. q1 - 1 of every band only (q1 <= ng - 1:
+ * no quad closing over the deck). */
+static inline void tds_meshclip_scan_cols(const unsigned char *wf, size_t nring, size_t ng,
+                                          size_t q0, size_t q1, void *ctx,
+                                          void (*wet)(void *ctx, size_t t0, size_t t1),
+                                          void (*cut)(void *ctx, size_t t))
+{
+  for (size_t rr = 0; rr + 1 < nring; rr++) {
+    const unsigned char *w0 = wf + rr * ng, *w1 = w0 + ng;
+    const size_t base = 2 * rr * ng;
+    size_t k = q0;
+    while (k < q1) {
+      int a = w0[k] + w1[k], b1 = w0[k + 1] + w1[k + 1];
+      if (a == 2 && b1 == 2) {
+        size_t e = k + 1; /* columns k .. e wet: quads k .. e-1 */
+        while (e < q1 && (w0[e + 1] & w1[e + 1]))
+          e++;
+        wet(ctx, base + 2 * k, base + 2 * e);
+        k = e;
+      } else if (a == 0 && b1 == 0) {
+        size_t e = k + 1;
+        while (e < q1 && !(w0[e + 1] | w1[e + 1]))
+          e++;
+        k = e;
+      } else {
         cut(ctx, base + 2 * k);
         k++;
       }

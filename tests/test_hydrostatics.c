@@ -99,6 +99,39 @@ int main(void)
                  "%s: |dF| %.1e W, |dM| %.1e W L, |dC| %.1e C44", what, df / W, dm / (W * Lp),
                  dw / fabs(up.C[21]));
     }
+    /* At attitudes that keep the port-starboard symmetry (heave, trim) the
+     * workspace route sums the port half's quads twice (the keel and deck
+     * quads and the caps once): the same tolerances against the plain
+     * clip, and what is odd in y (the heel moment, C34, C45, C56) exactly 0. */
+    {
+      double df = 0, dm = 0, dw = 0;
+      int odd0 = 1;
+      for (int pi = -10; pi <= 10; pi += 4)
+        for (int hv = -4; hv <= 4; hv += 2) {
+          const double xi[6] = {0, 0, 0.01 * hv * Lp, 0, pi * TDS_DEG, 0};
+          tds_hydro p1, p2;
+          tds_error e;
+          tds_hydro_compute(h, xi, &p1, &e);
+          tds_hydro_compute_ws(hw, xi, &p2);
+          for (int d = 0; d < 3; d++) {
+            df = fmax(df, fabs(p1.force[d] - p2.force[d]));
+            dm = fmax(dm, fabs(p1.moment[d] - p2.moment[d]));
+          }
+          for (int k = 0; k < 36; k++)
+            dw = fmax(dw, fabs(p1.C[k] - p2.C[k]));
+          odd0 &= p2.moment[0] == 0 && p2.C[2 * 6 + 3] == 0 && p2.C[3 * 6 + 4] == 0 &&
+                  p2.C[4 * 6 + 5] == 0 && p2.s2 == 0;
+        }
+      char id[64];
+      snprintf(id, sizeof id, "hydro-mirror-%d00", f + 1);
+      check_true(id, hw && df <= 1e-11 * W && dm <= 1e-11 * W * Lp && dw <= 1e-11 * fabs(up.C[21]),
+                 "%s, heave and trim sweep: mirror-half band sums = plain clip "
+                 "(|dF| %.1e W, |dM| %.1e W L, |dC| %.1e C44)",
+                 files[f], df / W, dm / (W * Lp), dw / fabs(up.C[21]));
+      snprintf(id, sizeof id, "hydro-mirror-%d10", f + 1);
+      check_true(id, odd0, "%s: heel moment, C34, C45, C56 and the waterplane's first moment "
+                 "in y exactly 0 at symmetric attitudes", files[f]);
+    }
     /* The wave-surface pressure force with the band sums (wholly wet
      * triangles from per-band sums, tds_hydro_force_wave_ws) against the
      * clip of every triangle: rounding, 1e-11 of W / W Lpp as above */
