@@ -486,6 +486,10 @@ struct tds_map_warm {
   size_t maxp, N, nc;
   double a, c[TDS_MAP_MAXC];
   double *th, *u;
+  int valid2;        /* th2, u2: the call before's angles, that call and the last warm */
+  size_t N2;
+  double *th2, *u2;
+  int from_mem;      /* the current call started from th, u */
   size_t keep_nc;    /* the last fit fell back to keep_nc coefficients (0: it did not) */
   unsigned keep_age; /* calls since, that kept them */
 };
@@ -504,7 +508,9 @@ tds_map_warm *tds_map_warm_new(size_t max_points)
   s->maxp = max_points;
   s->th = malloc(max_points * sizeof *s->th);
   s->u = malloc(max_points * sizeof *s->u);
-  if (!s->th || !s->u) {
+  s->th2 = malloc(max_points * sizeof *s->th2);
+  s->u2 = malloc(max_points * sizeof *s->u2);
+  if (!s->th || !s->u || !s->th2 || !s->u2) {
     tds_map_warm_free(s);
     return NULL;
   }
@@ -517,6 +523,8 @@ void tds_map_warm_free(tds_map_warm *s)
     return;
   free(s->th);
   free(s->u);
+  free(s->th2);
+  free(s->u2);
   free(s);
 }
 
@@ -1254,6 +1262,24 @@ static int fit_once(tds_map_ws *w, const fitctx *fc, size_t nc, const tds_map_op
     snc = w->maxc;
   if (use_mem) { /* the warm mapping's own angles, at the new chord fractions */
     angles_from_table(w->hit_u, w->hit_th, w->hit_N, w->u, N, w->th);
+    const tds_map_warm *q = w->ext;
+    if (q && o->extrapolate && q->valid2) {
+      /* 2 θ_(n-1) - θ_(n-2) at the same chord fractions: the fixed point
+       * moves smoothly with the contour, so this start is O(Δt²) off
+       * instead of O(Δt); kept only if the angles still increase */
+      double *t2 = w->thn; /* free until iterate's first update */
+      angles_from_table(q->u2, q->th2, q->N2, w->u, N, t2);
+      int up = 1;
+      double prev = -TDS_PI / 2;
+      for (size_t j = 1; j + 1 < N && up; j++) {
+        t2[j] = 2 * w->th[j] - t2[j];
+        up = t2[j] > prev && isfinite(t2[j]);
+        prev = t2[j];
+      }
+      if (up && prev < TDS_PI / 2)
+        for (size_t j = 1; j + 1 < N; j++)
+          w->th[j] = t2[j];
+    }
     set_trig_sym(w, N);
   } else {
     start_angles(w, N, sx, snc);
@@ -1329,7 +1355,18 @@ static int fit_once(tds_map_ws *w, const fitctx *fc, size_t nc, const tds_map_op
     if (j > 0 && j + 1 < N && w->qz[j] < zmin)
       zmin = w->qz[j];
   }
-  for (size_t s = 0; s + 1 < fc->nin; s++) { /* the input segments, once */
+  /* A symmetric fit's second half of the test curve is the mirror image
+   * of the first, and its input contour is symmetric to 1e-7 of its size
+   * (mirror_symmetric): the distances of the first half's mid-points stand
+   * for both (to that 1e-7, against a tolerance of test_tol, 2e-2, of the
+   * size).  Only the input segments they reach are prepared. */
+  const size_t Jd = w->sym ? Ih : N - 1; /* intervals whose distance is measured */
+  size_t send = fc->nin - 1;
+  if (w->sym) {
+    size_t sl = w->seg[Jd + 1 < N ? Jd + 1 : N - 1] + 1;
+    send = sl < send ? sl : send;
+  }
+  for (size_t s = 0; s < send; s++) { /* the input segments, once */
     double ey = w->pts[s + 1].y - w->pts[s].y, ez = w->pts[s + 1].z - w->pts[s].z;
     double l2 = ey * ey + ez * ez;
     w->sq[3 * s] = ey, w->sq[3 * s + 1] = ez, w->sq[3 * s + 2] = l2 > 0 ? 1 / l2 : 0;
@@ -1345,6 +1382,8 @@ static int fit_once(tds_map_ws *w, const fitctx *fc, size_t nc, const tds_map_op
     w->C[2 * j + 1] = q;
     if (q.z < zmin)
       zmin = q.z;
+    if (j >= Jd) /* a mirrored mid-point (see above) */
+      continue;
     /* distance to the input polyline over the segments near interval j */
     size_t s0 = w->seg[j > 0 ? j - 1 : 0], s1 = w->seg[j + 2 < N ? j + 2 : N - 1];
     if (s1 > fc->nin - 2)
@@ -1450,6 +1489,16 @@ static void remember(tds_map_ws *w, size_t N, const tds_mapping *m)
 {
   if (w->ext) { /* the caller keeps it */
     tds_map_warm *q = w->ext;
+    /* the angles this call started from become the previous step's, for
+     * the extrapolation of the next call (kept only along a chain of warm
+     * calls: a cold start breaks it) */
+    q->valid2 = q->from_mem && q->valid;
+    if (q->valid2) {
+      double *t = q->th2;
+      q->th2 = q->th, q->th = t;
+      t = q->u2, q->u2 = q->u, q->u = t;
+      q->N2 = q->N;
+    }
     q->valid = N <= q->maxp;
     q->N = N;
     q->nc = m->nc;
@@ -1505,6 +1554,28 @@ static void normalise(tds_map_ws *w, const tds_pt *p, size_t n)
     double dy = w->pts[i].y - w->pts[i - 1].y, dz = w->pts[i].z - w->pts[i - 1].z;
     w->s[i] = w->s[i - 1] + sqrt(dy * dy + dz * dz);
   }
+}
+
+/* What the fit needs of the normalised contour p (smaller-y end first):
+ * the ends, beam, draught and area, as tds_section_measure_pts defines them
+ * (the area the same shoelace over the polygon closed by the waterline
+ * chord), without the girth and centroid (normalise has the arc lengths). */
+static void fit_props(const tds_pt *p, size_t n, tds_section_props *pr)
+{
+  memset(pr, 0, sizeof *pr);
+  const tds_pt *a = &p[0], *b = &p[n - 1];
+  pr->y_port = a->y, pr->z_port = a->z, pr->y_stbd = b->y, pr->z_stbd = b->z;
+  double dy = b->y - a->y, dz = b->z - a->z;
+  pr->beam = sqrt(dy * dy + dz * dz);
+  double zmax = p[0].z, sa = 0;
+  for (size_t i = 0; i < n; i++) {
+    const tds_pt *u = &p[i], *v = &p[i + 1 < n ? i + 1 : 0];
+    zmax = u->z > zmax ? u->z : zmax;
+    sa += u->y * v->z - v->y * u->z;
+  }
+  pr->draught = zmax;
+  if (n >= 3)
+    pr->area = fabs(0.5 * sa);
 }
 
 /* Fitting points: N evenly spaced along the polyline (resample) or the
@@ -1739,7 +1810,7 @@ static int map_multi(const tds_pt *p, size_t n, const tds_map_opts *opts, const 
                          w->maxp);
   normalise(w, p, n);
   tds_section_props pr;
-  tds_section_measure_pts(w->pts, n, &pr);
+  fit_props(w->pts, n, &pr);
   if (!(pr.area > 0) || !(pr.beam > 0) || !(pr.draught > 0))
     return tds_error_set(err, TDS_EINVAL, "mapping: the section has zero immersed area");
   fitctx fc = {N, fmax(0.5 * pr.beam, pr.draught), n};
@@ -1773,6 +1844,7 @@ static int map_multi(const tds_pt *p, size_t n, const tds_map_opts *opts, const 
     use_mem = use_warm && state->valid && state->a == warm->a && state->nc == warm->nc &&
               !memcmp(state->c, warm->c, warm->nc * sizeof warm->c[0]);
     w->hit_th = state->th, w->hit_u = state->u, w->hit_N = state->N;
+    state->from_mem = use_mem;
   } else {
     w->clock++;
     w->hit = use_warm ? find_slot(w, warm) : w->slots;

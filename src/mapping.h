@@ -127,6 +127,12 @@ typedef struct {
   int lean;          /* 1: rms and maxdev from each fitting point to the curve at its own
                         angle (an upper bound of the distance to the curve, no projection:
                         cheaper; the time domain's setting); 0: to its foot (default) */
+  int extrapolate;   /* 1: a warm start from a tds_map_warm state that holds the two
+                        previous calls' angles (both warm: consecutive steps of one contour
+                        moving in time) starts from their linear extrapolation
+                        2 θ_(n-1) - θ_(n-2), where it keeps the angles increasing (the
+                        time domain's setting with lagged coefficients); 0: from θ_(n-1)
+                        (default) */
 } tds_map_opts;
 
 void tds_map_opts_default(tds_map_opts *o);

@@ -542,6 +542,8 @@ int tds_td_new(const tds_hull *h, const tds_td_opts *opts, const double xi0[6], 
     td->mo.n = o.ncoef;
   td->mo.validate = 0; /* contours come from the wetted room, already clean */
   td->mo.lean = 1;     /* rms at the fitting angles: no projection (diagnostics only) */
+  /* lagged: one call a step, so the last two steps' angles extrapolate (mapping.h) */
+  td->mo.extrapolate = o.coupling == TDS_TD_LAGGED;
   /* Sectional modes: heave for heave and pitch, sway for sway and yaw, roll
    * for roll (STF: the sectional sway-roll coupling enters only sway, roll
    * and yaw).  A symmetric section then solves only the blocks needed (a

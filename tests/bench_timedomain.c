@@ -94,7 +94,8 @@ int main(void)
   /* The rooms along the default run's own attitudes (exact restoring,
    * lagged, 300 steps recorded): the wetted sections, the hydrostatics,
    * each section's mapping warm-started from its previous step (as
-   * tds_td: tolerance 1e-3 rad, no validation), its 2D solve at ω_e (all
+   * tds_td: tolerance 1e-3 rad, no validation, lean diagnostics, the start
+   * extrapolated from the last two steps), its 2D solve at ω_e (all
    * three modes, and heave alone as a heave-pitch run asks), and its
    * Froude–Krylov integral; CPU time of this process, best of 3. */
   const int nrec = 300;
@@ -139,6 +140,8 @@ int main(void)
   tds_map_opts_default(&mo);
   mo.validate = 0;
   mo.tol = 1e-3;
+  mo.lean = 1;
+  mo.extrapolate = 1;
   tds_map_ws *mw = tds_map_ws_new(512, mo.n);
   tds_rad2d_ws *rw = tds_rad2d_ws_new(0, 0);
   tds_rad2d_ws_sweep(rw, 0);

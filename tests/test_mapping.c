@@ -605,6 +605,46 @@ static void test_shapes(tds_map_ws *w)
     check_true("mapping-warm-110", drebuilt > 0,
                "angles rebuilt from the coefficients instead: fits differ by %.1e", drebuilt);
     tds_map_warm_free(st);
+    /* Warm starts extrapolated from the last two steps (opts.extrapolate,
+     * the time domain's): a section heaving and changing its bilge
+     * smoothly over 40 steps, symmetric and not, fitted at the time
+     * domain's angle tolerance 1e-3 with and without the extrapolation,
+     * against tight cold fits (tol 1e-10).  The extrapolated start is
+     * O(Δt²) off instead of O(Δt): fewer iterations, and fits no farther
+     * from the tight ones (the accepted fit is the least squares at the
+     * start's angles once they pass the tolerance). */
+    for (int asym = 0; asym < 2; asym++) {
+      tds_map_warm *s0 = tds_map_warm_new(MAXP), *s1 = tds_map_warm_new(MAXP);
+      tds_map_opts ot = o, ox = o, oc = o;
+      ot.tol = ox.tol = 1e-3, ox.extrapolate = 1, oc.tol = 1e-10;
+      tds_mapping m0 = {0}, m1 = {0}, mr;
+      long it0 = 0, it1 = 0;
+      double d0 = 0, d1 = 0;
+      for (int it = 0; it < 40; it++) {
+        double ph = 0.25 * it;
+        size_t np = rectangle(B, T * (1 + 0.02 * sin(ph)), (0.1 + 0.02 * cos(ph)) * T, 6, 0, p);
+        if (asym)
+          p[2].z += 2e-3 * T * (1 + sin(ph));
+        tds_map_multi_warm(p, np, &ot, it ? &m0 : NULL, s0, w2, &m0, &e);
+        tds_map_multi_warm(p, np, &ox, it ? &m1 : NULL, s1, w3, &m1, &e);
+        tds_map_multi(p, np, &oc, NULL, w2, &mr, &e);
+        if (it >= 2) {
+          it0 += m0.iterations, it1 += m1.iterations;
+          d0 = fmax(d0, max_coeff_diff(&m0, &mr) + fabs(m0.a - mr.a) / mr.a);
+          d1 = fmax(d1, max_coeff_diff(&m1, &mr) + fabs(m1.a - mr.a) / mr.a);
+        }
+      }
+      char id[40];
+      snprintf(id, sizeof id, "mapping-warm-12%d", asym);
+      check_true(id, it1 < it0, "%s section, 38 warm steps: %ld iterations extrapolated, %ld not",
+                 asym ? "asymmetric" : "symmetric", it1, it0);
+      snprintf(id, sizeof id, "mapping-warm-13%d", asym);
+      check_true(id, d1 <= d0 && d1 < 1e-3,
+                 "%s: largest coefficient difference from the tight fit %.1e extrapolated, %.1e not",
+                 asym ? "asymmetric" : "symmetric", d1, d0);
+      tds_map_warm_free(s0);
+      tds_map_warm_free(s1);
+    }
     tds_map_ws_free(w2);
     tds_map_ws_free(w3);
     tds_map_ws_free(ws);

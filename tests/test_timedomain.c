@@ -335,7 +335,7 @@ static void test_coupling(void)
                "%s: update_every = 2 changes the RAO by %.2e, less than the T/50 step error %.2e",
                j ? "pitch" : "heave", e_hold, e_lag);
     /* the mappings' angle tolerance: 1e-3 rad against 1e-6 must move the
-     * RAO by under 0.1 % (measured 0.06 % in pitch at resonance), and by
+     * RAO by under 0.1 % (measured 0.03-0.06 % in pitch at resonance), and by
      * less than the T/50 step does */
     double e_tol = fabs(r[3][j] / r[5][j] - 1);
     printf("info: %s RAO at T/100, mapping tolerance 1e-3 against 1e-6 rad: %.3f %%\n",
