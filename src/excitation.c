@@ -221,14 +221,30 @@ void tds_exc_diffraction(const tds_wave *w, double x1, const tds_exc_nodes *c, d
   h[0] = h[1] = h[2] = 0;
   if (!c->phi)
     return;
-  for (size_t k = 0; k < c->n; k++) {
-    /* e^{K(i y sin μ - z)} (a real exponential in head and following seas)
-     * times -(i n3 + n2 sin μ) dl = (i dy - sin μ dz) */
-    double ez = c->wt[k] * exp(-K * c->z[k]), ph = K * c->y[k] * s;
-    double complex E = (s == 0 ? ez : ez * (cos(ph) + I * sin(ph))) *
-                       (I * c->dy[k] - s * c->dz[k]);
+  const unsigned mk = c->modes ? c->modes : 7;
+  if (s == 0) {
+    /* head or following seas: e^{-Kz} (i dy) is imaginary, so h_p +=
+     * (ez dy) i phi_p in real arithmetic */
+    double hr[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+    for (size_t k = 0; k < c->n; k++) {
+      double a = c->wt[k] * exp(-K * c->z[k]) * c->dy[k];
+      for (int q = 0; q < 3; q++)
+        if (mk & (1u << q)) {
+          double complex v = c->phi[3 * k + q];
+          hr[q] -= a * cimag(v), hi[q] += a * creal(v);
+        }
+    }
     for (int q = 0; q < 3; q++)
-      h[q] += E * c->phi[3 * k + q];
+      h[q] = hr[q] + I * hi[q];
+  } else {
+    for (size_t k = 0; k < c->n; k++) {
+      /* e^{K(i y sin μ - z)} times -(i n3 + n2 sin μ) dl = (i dy - sin μ dz) */
+      double ez = c->wt[k] * exp(-K * c->z[k]), ph = K * c->y[k] * s;
+      double complex E = ez * (cos(ph) + I * sin(ph)) * (I * c->dy[k] - s * c->dz[k]);
+      for (int q = 0; q < 3; q++)
+        if (mk & (1u << q))
+          h[q] += E * c->phi[3 * k + q];
+    }
   }
   double complex ph = w->omega * cexp(-I * K * x1 * cos(w->heading));
   for (int q = 0; q < 3; q++)

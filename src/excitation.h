@@ -68,6 +68,9 @@ typedef struct {
   const double *y, *z, *dy, *dz; /* m and m/rad */
   const double *wt;              /* quadrature weights in θ */
   const double complex *phi;     /* 3*n or NULL */
+  unsigned modes;                /* diffraction: the modes p to form, bits 1 sway, 2 heave,
+                                  * 4 roll (0: all); the others are returned as 0 and
+                                  * their phi entries not read */
 } tds_exc_nodes;
 
 /* Froude–Krylov in the mapped variable (5.10)-(5.12). */

@@ -11,13 +11,15 @@
 
 /* Displacement potentials iω Φ^vel at signed ω (conjugate for ω < 0: the
  * outgoing solution of e^{iωt} with ω < 0 is the conjugate of |ω|'s). */
-static void disp_potentials(const tds_rad2d_result *r, double omega, double complex *phi)
+static void disp_potentials(const tds_rad2d_result *r, double omega, unsigned modes,
+                            double complex *phi)
 {
   for (size_t q = 0; q < r->n; q++)
-    for (int k = 0; k < 3; k++) {
-      double complex v = r->phi[k][q];
-      phi[3 * q + k] = I * omega * (omega < 0 ? conj(v) : v);
-    }
+    for (int k = 0; k < 3; k++)
+      if (modes & (1u << k)) {
+        double complex v = r->phi[k][q];
+        phi[3 * q + k] = I * omega * (omega < 0 ? conj(v) : v);
+      }
 }
 
 /* Nodes of the solve turned back to the global frame (scratch: 4n doubles). */
@@ -26,12 +28,14 @@ typedef struct {
 } gnodes;
 
 static void diffraction(const tds_rad2d_result *rr, const tds_sechydro_in *in,
-                                  const tds_wave *wv, double omega, double complex *phi,
-                                  double *scratch, double complex h[3])
+                        const tds_wave *wv, double omega, unsigned modes, double complex *phi,
+                        double *scratch, double complex h[3])
 {
   size_t n = rr->n;
-  disp_potentials(rr, omega, phi);
-  tds_exc_nodes nd = {n, rr->y, rr->z, rr->dy, rr->dz, rr->weight, phi};
+  /* the modes solved (a turned contour: all, see tds_sechydro_eval) */
+  unsigned mk = in->alpha != 0 || !modes ? 7 : modes;
+  disp_potentials(rr, omega, mk, phi);
+  tds_exc_nodes nd = {n, rr->y, rr->z, rr->dy, rr->dz, rr->weight, phi, mk};
   if (in->alpha != 0) {
     double c = cos(in->alpha), s = sin(in->alpha);
     gnodes g = {scratch, scratch + n, scratch + 2 * n, scratch + 3 * n};
@@ -104,7 +108,7 @@ int tds_sechydro_eval(tds_rad2d_ws *rws, double complex *phi, const tds_mapping 
     turn_mat(c, s, b);
   }
   if (o->fk_mapped && in->alpha == 0) {
-    tds_exc_nodes nd = {rr.n, rr.y, rr.z, rr.dy, rr.dz, rr.weight, NULL};
+    tds_exc_nodes nd = {rr.n, rr.y, rr.z, rr.dy, rr.dz, rr.weight, NULL, 0};
     tds_exc_fk_mapped(wv, in->x1, &nd, in->yG, in->zG, f);
   } else {
     tds_exc_fk_contour(wv, in->x1, in->wet, in->nwet, in->yG, in->zG, f);
@@ -115,7 +119,7 @@ int tds_sechydro_eval(tds_rad2d_ws *rws, double complex *phi, const tds_mapping 
     if (in->alpha != 0 && rr.n > 256)
       return tds_error_set(err, TDS_EINVAL, "too many angles for a turned section (%zu > 256)",
                            rr.n);
-    diffraction(&rr, in, wv, omega_e, phi, nodes, h);
+    diffraction(&rr, in, wv, omega_e, o->modes, phi, nodes, h);
   } else if (o->diffraction == TDS_EXC_SODING) {
     st = tds_rad2d_solve(rws, m, wv->omega, &rp, &rr, err);
     if (st)
@@ -124,7 +128,7 @@ int tds_sechydro_eval(tds_rad2d_ws *rws, double complex *phi, const tds_mapping 
     if (in->alpha != 0 && rr.n > 256)
       return tds_error_set(err, TDS_EINVAL, "too many angles for a turned section (%zu > 256)",
                            rr.n);
-    diffraction(&rr, in, wv, wv->omega, phi, nodes, h);
+    diffraction(&rr, in, wv, wv->omega, o->modes, phi, nodes, h);
     for (int q = 0; q < 3; q++)
       h[q] *= omega_e / wv->omega; /* (iω_e) instead of (iω0): see excitation.h */
   }

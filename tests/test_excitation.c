@@ -110,7 +110,7 @@ static void test_fk_mapped(void)
     p[k].y = R * sin(th);
     p[k].z = R * cos(th);
   }
-  tds_exc_nodes c = {NT, y, z, dy, dz, wt, NULL};
+  tds_exc_nodes c = {NT, y, z, dy, dz, wt, NULL, 0};
   tds_wave w;
   tds_error err;
   tds_wave_init(&w, 1, 6.1, 2.356, 0.7, g, &err); /* oblique, non-round */
@@ -172,6 +172,42 @@ static void test_fk_symmetric(void)
     snprintf(id, sizeof id, "exc-fk-33%d", np % 2);
     check_abs(id, (cabs(fq[0]) + cabs(fq[2])) / s3, 0, 1e-11, "full loop: sway and roll FK ~ 0");
   }
+}
+
+/* Diffraction (Haskind form) at quadrature nodes with arbitrary potentials:
+ * the head-sea real route against the complex one (a heading 1e-9 rad off
+ * head seas), and the modes mask (only heave formed) against all modes. */
+static void test_diffraction_routes(void)
+{
+  enum { NQ = 21 };
+  double y[NQ], z[NQ], dy[NQ], dz[NQ], wt[NQ];
+  double complex phi[3 * NQ];
+  for (int k = 0; k < NQ; k++) {
+    double th = -TDS_PI / 2 + TDS_PI * (k + 0.5) / NQ;
+    y[k] = 0.2 * sin(th), z[k] = 0.15 * cos(th);
+    dy[k] = 0.2 * cos(th), dz[k] = -0.15 * sin(th);
+    wt[k] = TDS_PI / NQ;
+    for (int q = 0; q < 3; q++)
+      phi[3 * k + q] = cos(0.7 * k + q) + I * sin(1.3 * k - q);
+  }
+  tds_wave w, wo;
+  tds_error err;
+  tds_wave_init(&w, 1, 5.1, TDS_PI, 0.9, 9.81, &err);
+  tds_wave_init(&wo, 1, 5.1, TDS_PI - 1e-9, 0.9, 9.81, &err);
+  tds_exc_nodes all = {NQ, y, z, dy, dz, wt, phi, 0}, heave = all;
+  heave.modes = 2;
+  double complex ha[3], hh[3], ho[3];
+  tds_exc_diffraction(&w, 0.37, &all, ha);
+  tds_exc_diffraction(&w, 0.37, &heave, hh);
+  tds_exc_diffraction(&wo, 0.37, &all, ho);
+  double sc = cabs(ha[0]) + cabs(ha[1]) + cabs(ha[2]);
+  double d = 0;
+  for (int q = 0; q < 3; q++)
+    d = fmax(d, cabs(ha[q] - ho[q]) / sc);
+  /* sin μ = 1e-9: the complex route moves h by O(1e-9 K y) ~ 1e-9 */
+  check_abs("exc-diff-100", d, 0, 1e-8, "diffraction, head seas: real route = complex route");
+  check_true("exc-diff-110", hh[1] == ha[1] && hh[0] == 0 && hh[2] == 0,
+             "diffraction with modes = heave: heave the same bit for bit, sway and roll 0");
 }
 
 static void test_spectra(void)
@@ -256,6 +292,7 @@ int main(void)
   test_fk_box();
   test_fk_mapped();
   test_fk_symmetric();
+  test_diffraction_routes();
   test_spectra();
   test_rolldamp();
   return check_summary();

@@ -197,7 +197,7 @@ static void test_haskind(void)
   for (size_t q = 0; q < r.n; q++)
     for (int k = 0; k < 3; k++)
       phi[3 * q + k] = I * om * r.phi[k][q];
-  tds_exc_nodes nd = {r.n, r.y, r.z, r.dy, r.dz, r.weight, phi};
+  tds_exc_nodes nd = {r.n, r.y, r.z, r.dy, r.dz, r.weight, phi, 0};
   tds_wave wv;
   double complex f[3], hd[3];
   tds_wave_init(&wv, 1, om, TDS_PI / 2, 0, p.g, &err);
