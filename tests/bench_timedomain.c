@@ -72,23 +72,31 @@ int main(void)
       return 1;
     }
     int n = 300;
-    double t0 = now();
+    for (int i = 0; i < 20; i++) /* past the cold starts */
+      tds_td_step(td, NULL, &e);
+    double t0 = now(), c0 = cpu();
     for (int i = 0; i < n; i++)
       if (tds_td_step(td, NULL, &e)) {
         printf("bench_timedomain: %s\n", e.msg);
         return 1;
       }
-    double us = (now() - t0) / n * 1e6;
+    double wall = (now() - t0) / n * 1e6, cpuus = (cpu() - c0) / n * 1e6;
+    /* One thread: the CPU time of the step is the cost on one core (on a
+     * shared machine the wall clock adds the time the process waited for
+     * its core).  Two threads: the wall clock (their CPU times add up). */
+    int threaded = o.threads > 1;
+    double us = threaded ? wall : cpuus;
     size_t wet = tds_td_coefficients(td)->wet;
-    printf("time step (%s): %.0f us per step, %.1f us per wet section (%zu), "
+    printf("time step (%s): %.0f us per step (%s; %s %.0f), %.1f us per wet section (%zu), "
            "real-time factor %.2f (model), %.1f (100 m ship)",
-           names[k], us, us / (double)wet, wet, o.dt / (us * 1e-6),
+           names[k], us, threaded ? "wall" : "CPU", threaded ? "CPU" : "wall",
+           threaded ? cpuus : wall, us / (double)wet, wet, o.dt / (us * 1e-6),
            o.dt * sqrt(100 / L) / (us * 1e-6));
     if (k == 1)
-      us1 = us;
+      us1 = wall;
     if (k >= 4)
-      printf(", speed-up %.2f over the default", us1 / us);
-    printf("%s\n", k != 2 && us > 1000 ? " (goal 1000 us)" : "");
+      printf(", wall-clock speed-up %.2f over the default", us1 / wall);
+    printf("%s\n", k < 2 ? (us > 1000 ? " (goal 1000 us: missed)" : " (goal 1000 us: met)") : "");
     tds_td_free(td);
   }
   /* The rooms along the default run's own attitudes (exact restoring,
