@@ -558,7 +558,9 @@ static void surface_at(surface *s, const tds_wave *wave, double x1, double t)
   s->wave = 1;
   s->eta0 = wave->amplitude;
   s->phi0 = wave->omega_e * t - wave->k * x1 * cos(wave->heading);
-  s->ky = wave->k * sin(wave->heading);
+  double sm = sin(wave->heading);
+  s->ky = fabs(sm) < 1e-15 ? 0.0 : wave->k * sm; /* exactly level across in head and
+                                                  * following seas (sin π = 1.2e-16) */
 }
 
 /* Line integrals along z = z_s(y) from y = ya to yb of the forms whose
@@ -1375,7 +1377,8 @@ static tds_pt edge_cut(const tds_wetted_ws *w, size_t a, size_t b, double c)
 }
 
 /* A symmetric hull at a symmetric attitude (w->mirror, w->sym_att) in calm
- * water, the plane cutting one loop over consecutive ring bands
+ * water or under a surface level across the section (z = zs: a wave
+ * travelling along x), the plane cutting one loop over consecutive ring bands
  * (one_loop_layout): the loop is its own mirror image, so only the half
  * from column 0 (a deck edge) to column nw-1 (beside the keel) is cut,
  * quad column by quad column (in quad column k the cut runs from the
@@ -1388,7 +1391,7 @@ static tds_pt edge_cut(const tds_wetted_ws *w, size_t a, size_t b, double c)
  * with one waterline crossing between (the deck then stays dry).  Returns
  * 1 with the arc in w->ap / w->arcs[0], 0 to take the general route, -1
  * out of memory. */
-static int mirror_arc(tds_wetted_ws *w, double c, int tie)
+static int mirror_arc(tds_wetted_ws *w, double c, int tie, double zs)
 {
   /* the groups reached, from their boxes; the sides of the half's ring
    * vertices only (classify's test, ensure_D's dot product) */
@@ -1444,12 +1447,12 @@ static int mirror_arc(tds_wetted_ws *w, double c, int tie)
     H[h++] = edge_cut(w, e * ng + k, (e + 1) * ng + k, c);
     ek = e;
   }
-  /* calm water: wet where z > 0, as clip_loop */
-  if (!(H[0].z <= 0) || !(H[h - 1].z > 0))
+  /* wet where z > zs, as clip_loop (zs = 0 in calm water) */
+  if (!(H[0].z - zs <= 0) || !(H[h - 1].z - zs > 0))
     return 0;
   size_t i0 = 0;
   for (size_t j = 1; j < h; j++)
-    if ((H[j - 1].z > 0) != (H[j].z > 0)) {
+    if ((H[j - 1].z - zs > 0) != (H[j].z - zs > 0)) {
       if (i0)
         return 0; /* more than one crossing: the general route */
       i0 = j;
@@ -1461,9 +1464,9 @@ static int mirror_arc(tds_wetted_ws *w, double c, int tie)
   if (!ok)
     return -1;
   tds_pt *o = w->ap;
-  double fp = H[i0 - 1].z, fq = H[i0].z, u = fp / (fp - fq);
+  double fp = H[i0 - 1].z - zs, fq = H[i0].z - zs, u = fp / (fp - fq);
   o[0].y = H[i0 - 1].y + u * (H[i0].y - H[i0 - 1].y);
-  o[0].z = 0.0;
+  o[0].z = zs;
   for (size_t j = i0; j < h; j++)
     o[1 + j - i0] = H[j];
   for (size_t j = 0; j < m / 2; j++) {
@@ -1490,8 +1493,11 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
   memset(info, 0, sizeof *info);
   info->x1 = x1;
   out->x = x1 + w->lcg;
-  int half = ring < 0 && w->mirror && w->sym_att && !s.wave && !w->opts.walk_only
-                 ? mirror_arc(w, c, tie)
+  /* (a wave along x alone, head or following seas: its surface is level
+   * across the section, z = zs) */
+  int half = ring < 0 && w->mirror && w->sym_att && (!s.wave || s.ky == 0) &&
+                     !w->opts.walk_only
+                 ? mirror_arc(w, c, tie, s.wave ? surf_z(&s, 0) : 0.0)
                  : 0;
   if (half < 0)
     return TDS_ENOMEM;

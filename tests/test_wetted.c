@@ -1229,6 +1229,35 @@ static void test_mirror(const char *path)
           warea = fmax(warea, fabs(i1[i].props.area / i2[i].props.area - 1));
       }
     }
+  /* under a wave along x (head and following seas, L/40, several phases)
+   * the surface is level across each section: the same comparison */
+  int wtaken = 0, wsame = 1, oblique = 0;
+  double wworst = 0;
+  for (int hd = 0; hd < 3; hd++)
+    for (int tt = 0; tt < 6; tt++) {
+      tds_wave wv;
+      tds_wave_init(&wv, L / 40, 4.0, hd == 0 ? 0.0 : hd == 1 ? TDS_PI : 0.75 * TDS_PI, 0.5,
+                    9.81, &e);
+      double xi[6];
+      deg(xi, 0, 0, 0.02 * T, 0, 1.5 * (tt - 2), 0);
+      const tds_section *s1, *s2;
+      const tds_wetted_info *i1, *i2;
+      tds_wetted_sections(w, xi, &wv, 0.13 * tt, &s1, NULL, &i1, &e);
+      tds_wetted_sections(w2, xi, &wv, 0.13 * tt, &s2, NULL, &i2, &e);
+      for (size_t i = 0; i < ns; i++) {
+        if (hd == 2) { /* 135 deg: not level across, never mirrored */
+          oblique += i1[i].shortcut == 3;
+          continue;
+        }
+        wtaken += i1[i].shortcut == 3;
+        if (s1[i].n != s2[i].n || s1[i].flags != s2[i].flags) {
+          wsame = 0;
+          continue;
+        }
+        for (size_t q = 0; q < s1[i].n; q++)
+          wworst = fmax(wworst, fabs(s1[i].p[q].y - s2[i].p[q].y) + fabs(s1[i].p[q].z - s2[i].p[q].z));
+      }
+    }
   /* asymmetric attitudes never take it */
   static const double asym[3][3] = {{1e-6, 0, 0}, {0, 0, 1e-6}, {0, 1e-9, 0}};
   for (int k = 0; k < 3; k++) {
@@ -1249,6 +1278,10 @@ static void test_mirror(const char *path)
   check_abs(id, warea, 0, 1e-12, "mirror route = general walk: sectional areas (relative)");
   id[strlen(id) - 1] = '4';
   check_true(id, other == 0, "%s: roll, yaw or sway of 1e-6 rad / 1e-9 m: general route (%d mirror)", path, other);
+  id[strlen(id) - 1] = '5';
+  check_true(id, wsame && wtaken > 0 && wworst <= 1e-12 * L && oblique == 0,
+             "%s, waves L/40 at 0 and 180 deg: mirror route (taken %d) = general walk (points to "
+             "%.1e Lpp); at 135 deg never taken (%d)", path, wtaken, wworst / L, oblique);
   tds_wetted_ws_free(w);
   tds_wetted_ws_free(w2);
   tds_hull_free(h);
