@@ -23,7 +23,8 @@ local options = [[
       threads = 1 (threads for the sections of each step; same results for any count)
       update_every = 1 (rebuild the sections' A, B, F every k-th step; 2: 1.7x faster,
                         changes the RAOs by ~0.05 % at T/100)
-      map_tol = 0.001 (rad: angle tolerance of the sections' warm-started mappings)
+      map_tol = 0.001 (rad: angle tolerance of the sections' warm-started mappings;
+                       each step starts from the last two steps' angles extrapolated)
     The equations are about G in steady-frame axes; coefficients are rebuilt
     every step on the instantaneous wetted hull (see man tdstrip(1), TIME DOMAIN).]]
 
