@@ -4,7 +4,8 @@
 -- cases on `threads` threads, each case on one; and one simulation with
 -- the sections of each step on 2 threads (option threads of
 -- hull:simulate).  Wall-clock time from date(1): os.clock() adds up the
--- CPU time of all threads and would hide the speed-up.
+-- CPU time of all threads and would hide the speed-up; the one-thread run
+-- is also given by its CPU time (os.clock), the cost on one core.
 
 local function wall()
   local p = io.popen("date +%s.%N 2>/dev/null")
@@ -32,12 +33,14 @@ print(string.format("bench.lua nonlinear_rao, 4 cases x 400 steps: threads = 1 %
 -- one simulation, the sections of each step on 1 or 2 threads
 local run = {wave = {amplitude = L / 100, omega = 4.0, heading = 180}, fn = 0.2, modes = 2,
              periods = 4, steps_per_period = 100}
-local s = {}
+local s, c = {}, {}
 for _, n in ipairs{1, 2} do
   run.threads = n
-  local t0 = wall()
+  local t0, c0 = wall(), os.clock()
   hull:simulate(run)
   s[n] = (wall() - t0) / 400 * 1e6
+  c[n] = (os.clock() - c0) / 400 * 1e6 -- CPU time of all threads
 end
-print(string.format("bench.lua simulate, 400 steps: %.0f us per step on 1 thread, %.0f us on 2 "
-  .. "(sections of a step in parallel), speed-up %.2f", s[1], s[2], s[1] / s[2]))
+print(string.format("bench.lua simulate (set-up and the Lua history included), 400 steps: "
+  .. "%.0f us per step on 1 thread (CPU; wall %.0f), %.0f us wall on 2 (sections of a step "
+  .. "in parallel), wall-clock speed-up %.2f", c[1], s[1], s[2], s[1] / s[2]))
