@@ -821,6 +821,64 @@ static long find_band(const tds_wetted_ws *w, double c, int tie)
   return r;
 }
 
+/* The cut of edge a-b (opposite sides) in the section plane, interpolated
+ * from its + end as the walk does (4.6), (4.4). */
+static tds_pt edge_cut(const tds_wetted_ws *w, size_t a, size_t b, double c)
+{
+  if (!w->side[a]) {
+    size_t t = a;
+    a = b, b = t;
+  }
+  double da = w->D[a] - c, db = w->D[b] - c;
+  double s = da / (da - db);
+  s = s < 0 ? 0 : s > 1 ? 1 : s;
+  const double *xa = &w->xyz[3 * a], *xb = &w->xyz[3 * b];
+  double xp[3] = {xa[0] + s * (xb[0] - xa[0]), xa[1] + s * (xb[1] - xa[1]),
+                  xa[2] + s * (xb[2] - xa[2])};
+  tds_pt q;
+  steady_yz(&w->f, xp, &q.y, &q.z);
+  q.z -= w->h_g;
+  return q;
+}
+
+/* Ring-band layout, sides falling at most once along each column
+ * (one_loop_layout): the ring interval e (rings e, e+1) where column k
+ * crosses, ra <= e < rb, or rb if it does not. */
+static size_t column_crossing(const unsigned char *sd, size_t ng, size_t k, size_t ra, size_t rb)
+{
+  size_t e = ra;
+  while (e < rb && !(sd[e * ng + k] && !sd[(e + 1) * ng + k]))
+    e++;
+  return e;
+}
+
+/* The cut through quad column q (columns q and q1 = q + 1 mod ng) from
+ * band e, where column q crosses, to band f, where column q1 does: in
+ * each band, the diagonal where its ends differ in side, then the ring
+ * edge into the next band (the cut crosses each quad once: along a
+ * column the sides fall only once).  Appended to P (the crossings of the
+ * columns themselves not included); returns the count. */
+static size_t quad_column(const tds_wetted_ws *w, double c, size_t q, size_t e, size_t f,
+                          tds_pt *P)
+{
+  const size_t ng = w->ng, q1 = q + 1 < ng ? q + 1 : 0;
+  const unsigned char *sd = w->side;
+  size_t n = 0, r = e;
+  for (;;) {
+    size_t a = r * ng + q, b = (r + 1) * ng + q1; /* diagonal, type 0 */
+    if (w->diag[q])
+      a = r * ng + q1, b = (r + 1) * ng + q;
+    if (sd[a] != sd[b])
+      P[n++] = edge_cut(w, a, b, c);
+    if (r == f)
+      break;
+    size_t rr = f > e ? r + 1 : r; /* the ring edge into the next band */
+    P[n++] = edge_cut(w, rr * ng + q, rr * ng + q1, c);
+    r = f > e ? r + 1 : r - 1;
+  }
+  return n;
+}
+
 /* One loop for sure?  With the ring layout: when the groups the plane can
  * reach are consecutive ring bands (no cap), every ring ahead of them is
  * wholly +, every ring behind wholly -, the caps on those sides, and along
@@ -1356,26 +1414,6 @@ static void set_dry(tds_section *out, tds_section *hyd, tds_wetted_info *info, u
 
 /* ------------------------------------------------------ the mirror half */
 
-/* The cut of edge a-b (opposite sides) in the section plane, interpolated
- * from its + end as the walk does (4.6), (4.4). */
-static tds_pt edge_cut(const tds_wetted_ws *w, size_t a, size_t b, double c)
-{
-  if (!w->side[a]) {
-    size_t t = a;
-    a = b, b = t;
-  }
-  double da = w->D[a] - c, db = w->D[b] - c;
-  double s = da / (da - db);
-  s = s < 0 ? 0 : s > 1 ? 1 : s;
-  const double *xa = &w->xyz[3 * a], *xb = &w->xyz[3 * b];
-  double xp[3] = {xa[0] + s * (xb[0] - xa[0]), xa[1] + s * (xb[1] - xa[1]),
-                  xa[2] + s * (xb[2] - xa[2])};
-  tds_pt q;
-  steady_yz(&w->f, xp, &q.y, &q.z);
-  q.z -= w->h_g;
-  return q;
-}
-
 /* A symmetric hull at a symmetric attitude (w->mirror, w->sym_att) in calm
  * water or under a surface level across the section (z = zs: a wave
  * travelling along x), the plane cutting one loop over consecutive ring bands
@@ -1423,27 +1461,12 @@ static int mirror_arc(tds_wetted_ws *w, double c, int tie, double zs)
     return -1;
   tds_pt *H = w->lp;
   size_t h = 0, ek = 0;
-  for (size_t k = 0; k < nw; k++) { /* crossing of column k: the + ring before the - one */
-    size_t e = ra;
-    while (e < rb && !(sd[e * ng + k] && !sd[(e + 1) * ng + k]))
-      e++;
+  for (size_t k = 0; k < nw; k++) { /* column k, after quad column k-1 */
+    size_t e = column_crossing(sd, ng, k, ra, rb);
     if (e == rb)
       return 0;
-    if (k > 0) { /* quad column k-1, from band ek to band e */
-      size_t q = k - 1, r = ek;
-      for (;;) {
-        size_t a = r * ng + q, b = (r + 1) * ng + q + 1; /* diagonal, type 0 */
-        if (w->diag[q])
-          a = r * ng + q + 1, b = (r + 1) * ng + q;
-        if (sd[a] != sd[b])
-          H[h++] = edge_cut(w, a, b, c);
-        if (r == e)
-          break;
-        size_t rr = e > ek ? r + 1 : r; /* the ring edge into the next band */
-        H[h++] = edge_cut(w, rr * ng + q, rr * ng + q + 1, c);
-        r = e > ek ? r + 1 : r - 1;
-      }
-    }
+    if (k > 0)
+      h += quad_column(w, c, k - 1, ek, e, H + h);
     H[h++] = edge_cut(w, e * ng + k, (e + 1) * ng + k, c);
     ek = e;
   }
