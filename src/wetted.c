@@ -135,16 +135,6 @@ typedef struct {
   int lo, hi, e;
 } edge_key;
 
-static int edge_cmp(const void *a, const void *b)
-{
-  const edge_key *u = a, *v = b;
-  if (u->lo != v->lo)
-    return u->lo < v->lo ? -1 : 1;
-  if (u->hi != v->hi)
-    return u->hi < v->hi ? -1 : 1;
-  return (u->e > v->e) - (u->e < v->e);
-}
-
 static int build_neighbours(tds_wetted_ws *w, tds_error *err)
 {
   size_t ne = 3 * w->ntri;
@@ -159,7 +149,35 @@ static int build_neighbours(tds_wetted_ws *w, tds_error *err)
       e->hi = a < b ? b : a;
       e->e = (int)(3 * t + j);
     }
-  qsort(k, ne, sizeof *k, edge_cmp);
+  /* sorted by (lo, hi, e): a counting sort on lo (stable, the keys being
+   * made in e order), then each vertex's few edges by hi, stably (an
+   * insertion sort) -- qsort's order, in O(ne) */
+  size_t *at = calloc(w->nvert + 1, sizeof *at);
+  edge_key *sk = malloc(ne * sizeof *sk);
+  if (!at || !sk) {
+    free(at), free(sk), free(k);
+    return tds_error_set(err, TDS_ENOMEM, "wetted: out of memory");
+  }
+  for (size_t i = 0; i < ne; i++)
+    at[k[i].lo + 1]++;
+  for (size_t v = 0; v < w->nvert; v++)
+    at[v + 1] += at[v];
+  for (size_t i = 0; i < ne; i++)
+    sk[at[k[i].lo]++] = k[i];
+  for (size_t v = w->nvert; v-- > 0;) /* at[v] now ends bucket v: back to its start */
+    at[v + 1] = at[v];
+  at[0] = 0;
+  for (size_t v = 0; v < w->nvert; v++)
+    for (size_t i = at[v] + 1; i < at[v + 1]; i++) {
+      edge_key x = sk[i];
+      size_t j = i;
+      for (; j > at[v] && sk[j - 1].hi > x.hi; j--)
+        sk[j] = sk[j - 1];
+      sk[j] = x;
+    }
+  free(at);
+  free(k);
+  k = sk;
   int rc = TDS_OK;
   for (size_t i = 0; i < ne;) {
     size_t j = i;
