@@ -496,7 +496,7 @@ struct tds_map_warm {
 
 /* Calls a state keeps a fallback's coefficient count for before the
  * requested count is tried again (see map_multi). */
-enum { KEEP_CALLS = 1 };
+enum { KEEP_CALLS = 1, RETRY_ITER = 12 };
 
 tds_map_warm *tds_map_warm_new(size_t max_points)
 {
@@ -1883,11 +1883,27 @@ static int map_multi(const tds_pt *p, size_t n, const tds_map_opts *opts, const 
       return TDS_OK;
     }
   }
-  int r = fit_once(w, &fc, nc, opts, sx, snc, use_mem, m);
+  /* The requested count tried again after a kept fallback (the keep
+   * above has run out): started from the fallback's angles, such a fit
+   * wanders (in the Series 60 time loop 79 iterations each, 93 % of them
+   * failing in the end, 40 % of all the mapping's iterations).  It gets
+   * RETRY_ITER iterations; if it has not converged to an accepted shape by
+   * then it counts as rejected: no cold restart, the fallback (warm) is
+   * kept again. */
+  const int retry = state && use_mem && state->keep_nc && state->keep_nc == warm->nc &&
+                    state->keep_nc < nc;
+  tds_map_opts ropt;
+  const tds_map_opts *fo = opts;
+  if (retry && opts->maxiter > RETRY_ITER) {
+    ropt = *opts;
+    ropt.maxiter = RETRY_ITER;
+    fo = &ropt;
+  }
+  int r = fit_once(w, &fc, nc, fo, sx, snc, use_mem, m);
   /* a warm start that failed: a cold one, unless the fit converged to a
    * shape that is rejected (a critical point, a crossing, the test curve):
    * the iteration's fixed point does not depend on where it starts */
-  if (r != FIT_OK && r != FIT_CRIT && r != FIT_CROSS && r != FIT_TEST && use_warm &&
+  if (r != FIT_OK && r != FIT_CRIT && r != FIT_CROSS && r != FIT_TEST && use_warm && !retry &&
       lewis_lazy(&pr, &lewis, &lst, err)) {
     int its = m->iterations;
     mapping_to_x(&lewis, sx, &snc);
@@ -1908,19 +1924,31 @@ static int map_multi(const tds_pt *p, size_t n, const tds_map_opts *opts, const 
     return tds_error_set(err, TDS_ENOCONV, "mapping: %s", m->note);
   }
   size_t n2 = nc;
+  /* After a warm fit rejected for its shape, the first fallback also
+   * starts warm, from the same remembered angles (those of the last
+   * accepted fit of this contour: in a time loop mostly the fallback's own
+   * of the step before); only if that fails, cold from Lewis.  In the
+   * Series 60 time loop the cold fallback fits were a third of all the
+   * mapping's iterations. */
+  const int shape = first == FIT_CRIT || first == FIT_CROSS || first == FIT_TEST || retry;
+  int warm_fb = use_mem && shape;
   while (n2 >= 3) {
     n2 = (3 * n2) / 4;
     if (n2 < 2)
       break;
     tds_mapping t;
-    if (lewis_lazy(&pr, &lewis, &lst, err))
-      mapping_to_x(&lewis, sx, &snc);
-    int r2 = fit_once(w, &fc, n2, opts, sx, snc, 0, &t);
+    int r2 = warm_fb ? fit_once(w, &fc, n2, opts, sx, snc, 1, &t) : FIT_NOCONV;
+    if (r2 != FIT_OK) {
+      if (lewis_lazy(&pr, &lewis, &lst, err))
+        mapping_to_x(&lewis, sx, &snc);
+      r2 = fit_once(w, &fc, n2, opts, sx, snc, 0, &t);
+    }
+    warm_fb = 0;
     if (r2 == FIT_OK) {
       remember(w, N, &t);
-      if (state) /* kept only after a rejected shape (not a slow iteration: a tolerance matter) */
-        state->keep_nc = (first == FIT_CRIT || first == FIT_CROSS || first == FIT_TEST) ? n2 : 0,
-        state->keep_age = 0;
+      if (state) /* kept only after a rejected shape (not a slow iteration: a tolerance
+                  * matter), or a failed retry */
+        state->keep_nc = shape ? n2 : 0, state->keep_age = 0;
       *m = t;
       m->requested = TDS_MAP_MULTI;
       m->requested_nc = nc;

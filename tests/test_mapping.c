@@ -1031,7 +1031,7 @@ static void test_errors(tds_map_ws *w)
     found = 1;
     tds_map_warm *stt = tds_map_warm_new(MAXP);
     tds_mapping mw;
-    int kept = 0, retried = 0, its = 0, same = 1;
+    int kept = 0, retried = 0, its = 0, same = 1, rits = 0;
     size_t nk = 0;
     for (int call = 0; call < 5; call++) {
       st = tds_map_multi_warm(q, n, &o, call ? &mw : NULL, stt, w, &mw, &e);
@@ -1045,6 +1045,7 @@ static void test_errors(tds_map_ws *w)
         same = same && fabs(mw.a - m.a) <= 1e-6 * m.a;
       } else {
         retried += strstr(mw.note, "failed") != NULL && mw.nc == nk;
+        rits = mw.iterations > rits ? mw.iterations : rits;
       }
     }
     check_true("mapping-fb-400", kept == 2 && same,
@@ -1053,6 +1054,10 @@ static void test_errors(tds_map_ws *w)
                nk, nk, kept, its / 2.0);
     check_true("mapping-fb-410", retried == 2,
                "the call after a kept one tries n = 14 again (and falls back again: %d of 2)", retried);
+    /* the failed retry's fallback starts from the kept fit's angles, not
+     * cold from Lewis (a cold 10-term fit takes 6-10 iterations) */
+    check_true("mapping-fb-430", rits <= 3,
+               "after the failed retry the fallback is warm: %d iterations", rits);
     tds_map_warm_free(stt);
   }
   check_true("mapping-fb-420", found, "a random section whose 14-term fit is rejected exists");
