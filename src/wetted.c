@@ -987,6 +987,28 @@ static size_t classify(tds_wetted_ws *w, double c, int tie, size_t *gfirst, size
   return nc;
 }
 
+/* The ring of band `band` that lies in the plane N'.x' = c (within eps:
+ * heel alone keeps the planes on the section rings), or -1.  Such a plane
+ * cuts the band at that ring's vertices, each twice (column and
+ * diagonal); the ring itself is the same loop without the duplicates the
+ * cleaning would merge. */
+static long ring_in_plane(const tds_wetted_ws *w, long band, double c)
+{
+  for (long q = 0; q < 2; q++) {
+    size_t r = (size_t)(band + q);
+    if (w->rlo[r] >= c - w->eps && w->rhi[r] <= c + w->eps)
+      return (long)r;
+  }
+  return -1;
+}
+
+/* 1 if the plane is one of the mesh's rings (cut_loops takes it whole). */
+static int through_ring(const tds_wetted_ws *w, double c, int tie)
+{
+  long band = find_band(w, c, tie);
+  return band >= 0 && ring_in_plane(w, band, c) >= 0;
+}
+
 static int cut_loops(tds_wetted_ws *w, double c, int tie, int *shortcut)
 {
   *shortcut = 0;
@@ -1001,6 +1023,11 @@ static int cut_loops(tds_wetted_ws *w, double c, int tie, int *shortcut)
   if (band >= 0) {
     ensure_D(w, (size_t)band + 1); /* group r+1 = band r (rings r and r+1) */
     *shortcut = 1;
+    long r = ring_in_plane(w, band, c);
+    if (r >= 0) { /* (the walk interpolates a hair off the vertices: to rounding) */
+      *shortcut = 4;
+      return ring_loop(w, (size_t)r);
+    }
     return band_loop(w, (size_t)band, c);
   }
   size_t gfirst, glast, nbox, nc = classify(w, c, tie, &gfirst, &glast, &nbox);
@@ -1537,7 +1564,7 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
   /* (a wave along x alone, head or following seas: its surface is level
    * across the section, z = zs) */
   int half = ring < 0 && w->mirror && w->sym_att && (!s.wave || s.ky == 0) &&
-                     !w->opts.walk_only
+                     !w->opts.walk_only && !through_ring(w, c, tie)
                  ? mirror_arc(w, c, tie, s.wave ? surf_z(&s, 0) : 0.0)
                  : 0;
   if (half < 0)

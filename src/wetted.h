@@ -153,8 +153,9 @@ typedef struct {
   int shortcut;            /* diagnostic: 1 ring-band loop, 2 single loop walked without
                             * searching for others, 3 mirror half (a symmetric hull at a
                             * symmetric attitude in calm water: the port half cut and
-                            * clipped, the starboard half its mirror image), 0 general
-                            * search */
+                            * clipped, the starboard half its mirror image), 4 the plane
+                            * through a mesh ring (heel alone keeps the planes on the section
+                            * rings: the ring itself is the loop), 0 general search */
 } tds_wetted_info;
 
 /* Workspace for hull h (borrowed: h must outlive it); NULL if out of memory

@@ -1163,7 +1163,8 @@ static void test_api(const tds_hull *h)
       tds_wetted_sections(w2, xi, NULL, 0, &s2, NULL, &i2, &e);
       for (size_t i = 0; i < nsec; i++) {
         walked += !i2[i].shortcut;
-        if (inf[i].shortcut == 3) /* the mirror route: to rounding, test_mirror */
+        if (inf[i].shortcut >= 3) /* the mirror and ring routes: to rounding (test_mirror,
+                                   * test_rings) */
           continue;
         used += inf[i].shortcut == 1 || inf[i].shortcut == 2;
         same2 &= sec[i].n == s2[i].n && sec[i].flags == s2[i].flags && inf[i].props.area == i2[i].props.area;
@@ -1287,6 +1288,62 @@ static void test_mirror(const char *path)
   tds_hull_free(h);
 }
 
+/* Heel alone keeps every section plane on its mesh ring (within eps): the
+ * ring itself is the loop (shortcut 4), where the walk interpolates the
+ * band's edges a hair (rounding) off the ring's vertices and cuts each
+ * vertex twice.  Heel 0..60 (both ways) with heave, on each hull: the same
+ * point counts and flags as the walk, points to 1e-12 Lpp, areas to 1e-12. */
+static void test_rings(const char *path)
+{
+  tds_hull *h = load(path);
+  if (!h)
+    return;
+  tds_wetted_ws *w = tds_wetted_ws_new(h), *w2 = tds_wetted_ws_new(h);
+  if (!w || !w2) {
+    check_true("wetted-ring-000", 0, "%s: workspaces", path);
+    tds_wetted_ws_free(w), tds_wetted_ws_free(w2);
+    tds_hull_free(h);
+    return;
+  }
+  tds_wetted_opts o;
+  tds_wetted_opts_default(&o);
+  o.walk_only = 1;
+  tds_wetted_set_opts(w2, &o);
+  const double L = tds_hull_lpp(h), T = tds_hull_loading(h)->draught;
+  size_t ns = tds_wetted_nsections(w);
+  int taken = 0, same = 1;
+  double worst = 0, warea = 0;
+  tds_error e;
+  for (int r = -60; r <= 60; r += 5)
+    for (int hv = -1; hv <= 1; hv++) {
+      double xi[6];
+      deg(xi, 0, 0, 0.2 * hv * T, r, 0, 0);
+      const tds_section *s1, *s2;
+      const tds_wetted_info *i1, *i2;
+      tds_wetted_sections(w, xi, NULL, 0, &s1, NULL, &i1, &e);
+      tds_wetted_sections(w2, xi, NULL, 0, &s2, NULL, &i2, &e);
+      for (size_t i = 0; i < ns; i++) {
+        taken += i1[i].shortcut == 4;
+        if (s1[i].n != s2[i].n || s1[i].flags != s2[i].flags) {
+          same = 0;
+          continue;
+        }
+        for (size_t q = 0; q < s1[i].n; q++)
+          worst = fmax(worst, fabs(s1[i].p[q].y - s2[i].p[q].y) + fabs(s1[i].p[q].z - s2[i].p[q].z));
+        if (i2[i].props.area > 0)
+          warea = fmax(warea, fabs(i1[i].props.area / i2[i].props.area - 1));
+      }
+    }
+  char id[64];
+  snprintf(id, sizeof id, "wetted-ring-%s", strstr(path, "box") ? "box" : strstr(path, "wig") ? "wigley" : "s60");
+  check_true(id, same && taken > 0 && worst <= 1e-12 * L && warea <= 1e-12,
+             "%s, heel -60..60: planes through the rings (%d sections) = the general walk "
+             "(points to %.1e Lpp, areas to %.1e)", path, taken, worst / L, warea);
+  tds_wetted_ws_free(w);
+  tds_wetted_ws_free(w2);
+  tds_hull_free(h);
+}
+
 int main(void)
 {
   tds_hull *box = load("hulls/box.hull");
@@ -1313,5 +1370,8 @@ int main(void)
   test_mirror("hulls/box.hull");
   test_mirror("hulls/wigley.hull");
   test_mirror("hulls/series60.hull");
+  test_rings("hulls/box.hull");
+  test_rings("hulls/wigley.hull");
+  test_rings("hulls/series60.hull");
   return check_summary();
 }
