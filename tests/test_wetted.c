@@ -1180,6 +1180,72 @@ static void test_api(const tds_hull *h)
   tds_wetted_ws_free(w);
 }
 
+/* A hull with two workspaces: the default routes (w) and the general walk
+ * alone (walk_only, w2), for comparing the shortcuts with the walk. */
+typedef struct {
+  tds_hull *h;
+  tds_wetted_ws *w, *w2;
+  double L, T;
+  size_t ns;
+} route_pair;
+
+static int route_pair_open(const char *path, const char *id, route_pair *rp)
+{
+  rp->h = load(path);
+  if (!rp->h)
+    return 0;
+  rp->w = tds_wetted_ws_new(rp->h), rp->w2 = tds_wetted_ws_new(rp->h);
+  if (!rp->w || !rp->w2) {
+    check_true(id, 0, "%s: workspaces", path);
+    tds_wetted_ws_free(rp->w), tds_wetted_ws_free(rp->w2);
+    tds_hull_free(rp->h);
+    return 0;
+  }
+  tds_wetted_opts o;
+  tds_wetted_opts_default(&o);
+  o.walk_only = 1;
+  tds_wetted_set_opts(rp->w2, &o);
+  rp->L = tds_hull_lpp(rp->h), rp->T = tds_hull_loading(rp->h)->draught;
+  rp->ns = tds_wetted_nsections(rp->w);
+  return 1;
+}
+
+static void route_pair_close(route_pair *rp)
+{
+  tds_wetted_ws_free(rp->w);
+  tds_wetted_ws_free(rp->w2);
+  tds_hull_free(rp->h);
+}
+
+/* Both routes at xi: sections taking shortcut `route` counted in *taken;
+ * for every section, counts and flags compared (*same), the largest point
+ * difference and relative area difference kept. */
+static void route_compare(const route_pair *rp, const double xi[6], const tds_wave *wv, double t,
+                          int route, int *taken, int *same, double *worst, double *warea)
+{
+  const tds_section *s1, *s2;
+  const tds_wetted_info *i1, *i2;
+  tds_error e;
+  tds_wetted_sections(rp->w, xi, wv, t, &s1, NULL, &i1, &e);
+  tds_wetted_sections(rp->w2, xi, wv, t, &s2, NULL, &i2, &e);
+  for (size_t i = 0; i < rp->ns; i++) {
+    *taken += i1[i].shortcut == route;
+    if (s1[i].n != s2[i].n || s1[i].flags != s2[i].flags) {
+      *same = 0;
+      continue;
+    }
+    for (size_t q = 0; q < s1[i].n; q++)
+      *worst = fmax(*worst, fabs(s1[i].p[q].y - s2[i].p[q].y) + fabs(s1[i].p[q].z - s2[i].p[q].z));
+    if (i2[i].props.area > 0)
+      *warea = fmax(*warea, fabs(i1[i].props.area / i2[i].props.area - 1));
+  }
+}
+
+static const char *hull_tag(const char *path)
+{
+  return strstr(path, "box") ? "box" : strstr(path, "wig") ? "wigley" : "s60";
+}
+
 /* The mirror-half route (a symmetric hull at a symmetric attitude, calm
  * water: half the loop cut and clipped, the wet arc completed by its
  * mirror image) against the general walk (walk_only), over heave and
@@ -1190,22 +1256,10 @@ static void test_api(const tds_hull *h)
  * for any roll, yaw or sway. */
 static void test_mirror(const char *path)
 {
-  tds_hull *h = load(path);
-  if (!h)
+  route_pair rp;
+  if (!route_pair_open(path, "wetted-mirror-000", &rp))
     return;
-  tds_wetted_ws *w = tds_wetted_ws_new(h), *w2 = tds_wetted_ws_new(h);
-  if (!w || !w2) {
-    check_true("wetted-mirror-000", 0, "%s: workspaces", path);
-    tds_wetted_ws_free(w), tds_wetted_ws_free(w2);
-    tds_hull_free(h);
-    return;
-  }
-  tds_wetted_opts o;
-  tds_wetted_opts_default(&o);
-  o.walk_only = 1;
-  tds_wetted_set_opts(w2, &o);
-  const double L = tds_hull_lpp(h), T = tds_hull_loading(h)->draught;
-  size_t ns = tds_wetted_nsections(w);
+  const double L = rp.L, T = rp.T;
   int taken = 0, declined = 0, same = 1, other = 0;
   double worst = 0, warea = 0;
   tds_error e;
@@ -1213,27 +1267,17 @@ static void test_mirror(const char *path)
     for (int hv = -6; hv <= 6; hv++) {
       double xi[6];
       deg(xi, 0, 0, hv * 0.25 * T, 0, pi * 1.25, 0);
-      const tds_section *s1, *s2;
-      const tds_wetted_info *i1, *i2;
-      tds_wetted_sections(w, xi, NULL, 0, &s1, NULL, &i1, &e);
-      tds_wetted_sections(w2, xi, NULL, 0, &s2, NULL, &i2, &e);
-      for (size_t i = 0; i < ns; i++) {
-        taken += i1[i].shortcut == 3;
-        declined += i1[i].shortcut != 3 && i1[i].pieces > 0;
-        if (s1[i].n != s2[i].n || s1[i].flags != s2[i].flags) {
-          same = 0;
-          continue;
-        }
-        for (size_t q = 0; q < s1[i].n; q++)
-          worst = fmax(worst, fabs(s1[i].p[q].y - s2[i].p[q].y) + fabs(s1[i].p[q].z - s2[i].p[q].z));
-        if (i2[i].props.area > 0)
-          warea = fmax(warea, fabs(i1[i].props.area / i2[i].props.area - 1));
-      }
+      route_compare(&rp, xi, NULL, 0, 3, &taken, &same, &worst, &warea);
+      const tds_wetted_info *i1;
+      tds_wetted_sections(rp.w, xi, NULL, 0, NULL, NULL, &i1, &e);
+      for (size_t i = 0; i < rp.ns; i++)
+        declined += i1[i].shortcut != 3 && i1[i].shortcut != 4 && i1[i].pieces > 0;
     }
   /* under a wave along x (head and following seas, L/40, several phases)
-   * the surface is level across each section: the same comparison */
+   * the surface is level across each section: the same comparison; at
+   * 135 deg it is not, and the route is never taken */
   int wtaken = 0, wsame = 1, oblique = 0;
-  double wworst = 0;
+  double wworst = 0, wa2 = 0;
   for (int hd = 0; hd < 3; hd++)
     for (int tt = 0; tt < 6; tt++) {
       tds_wave wv;
@@ -1241,22 +1285,12 @@ static void test_mirror(const char *path)
                     9.81, &e);
       double xi[6];
       deg(xi, 0, 0, 0.02 * T, 0, 1.5 * (tt - 2), 0);
-      const tds_section *s1, *s2;
-      const tds_wetted_info *i1, *i2;
-      tds_wetted_sections(w, xi, &wv, 0.13 * tt, &s1, NULL, &i1, &e);
-      tds_wetted_sections(w2, xi, &wv, 0.13 * tt, &s2, NULL, &i2, &e);
-      for (size_t i = 0; i < ns; i++) {
-        if (hd == 2) { /* 135 deg: not level across, never mirrored */
-          oblique += i1[i].shortcut == 3;
-          continue;
-        }
-        wtaken += i1[i].shortcut == 3;
-        if (s1[i].n != s2[i].n || s1[i].flags != s2[i].flags) {
-          wsame = 0;
-          continue;
-        }
-        for (size_t q = 0; q < s1[i].n; q++)
-          wworst = fmax(wworst, fabs(s1[i].p[q].y - s2[i].p[q].y) + fabs(s1[i].p[q].z - s2[i].p[q].z));
+      if (hd == 2) {
+        int s2 = 1;
+        double d1 = 0, d2 = 0;
+        route_compare(&rp, xi, &wv, 0.13 * tt, 3, &oblique, &s2, &d1, &d2);
+      } else {
+        route_compare(&rp, xi, &wv, 0.13 * tt, 3, &wtaken, &wsame, &wworst, &wa2);
       }
     }
   /* asymmetric attitudes never take it */
@@ -1265,12 +1299,12 @@ static void test_mirror(const char *path)
     double xi[6];
     deg(xi, 0, asym[k][1], 0.01 * T, asym[k][0], 2, asym[k][2]);
     const tds_wetted_info *i1;
-    tds_wetted_sections(w, xi, NULL, 0, NULL, NULL, &i1, &e);
-    for (size_t i = 0; i < ns; i++)
+    tds_wetted_sections(rp.w, xi, NULL, 0, NULL, NULL, &i1, &e);
+    for (size_t i = 0; i < rp.ns; i++)
       other += i1[i].shortcut == 3;
   }
   char id[64];
-  snprintf(id, sizeof id, "wetted-mirror-%s-1", strstr(path, "box") ? "box" : strstr(path, "wig") ? "wigley" : "s60");
+  snprintf(id, sizeof id, "wetted-mirror-%s-1", hull_tag(path));
   check_true(id, same && taken > 0 && declined > 0,
              "%s: mirror route (taken %d, declined %d) = general walk: same counts and flags", path, taken, declined);
   id[strlen(id) - 1] = '2';
@@ -1283,9 +1317,7 @@ static void test_mirror(const char *path)
   check_true(id, wsame && wtaken > 0 && wworst <= 1e-12 * L && oblique == 0,
              "%s, waves L/40 at 0 and 180 deg: mirror route (taken %d) = general walk (points to "
              "%.1e Lpp); at 135 deg never taken (%d)", path, wtaken, wworst / L, oblique);
-  tds_wetted_ws_free(w);
-  tds_wetted_ws_free(w2);
-  tds_hull_free(h);
+  route_pair_close(&rp);
 }
 
 /* Heel alone keeps every section plane on its mesh ring (within eps): the
@@ -1295,53 +1327,23 @@ static void test_mirror(const char *path)
  * point counts and flags as the walk, points to 1e-12 Lpp, areas to 1e-12. */
 static void test_rings(const char *path)
 {
-  tds_hull *h = load(path);
-  if (!h)
+  route_pair rp;
+  if (!route_pair_open(path, "wetted-ring-000", &rp))
     return;
-  tds_wetted_ws *w = tds_wetted_ws_new(h), *w2 = tds_wetted_ws_new(h);
-  if (!w || !w2) {
-    check_true("wetted-ring-000", 0, "%s: workspaces", path);
-    tds_wetted_ws_free(w), tds_wetted_ws_free(w2);
-    tds_hull_free(h);
-    return;
-  }
-  tds_wetted_opts o;
-  tds_wetted_opts_default(&o);
-  o.walk_only = 1;
-  tds_wetted_set_opts(w2, &o);
-  const double L = tds_hull_lpp(h), T = tds_hull_loading(h)->draught;
-  size_t ns = tds_wetted_nsections(w);
   int taken = 0, same = 1;
   double worst = 0, warea = 0;
-  tds_error e;
   for (int r = -60; r <= 60; r += 5)
     for (int hv = -1; hv <= 1; hv++) {
       double xi[6];
-      deg(xi, 0, 0, 0.2 * hv * T, r, 0, 0);
-      const tds_section *s1, *s2;
-      const tds_wetted_info *i1, *i2;
-      tds_wetted_sections(w, xi, NULL, 0, &s1, NULL, &i1, &e);
-      tds_wetted_sections(w2, xi, NULL, 0, &s2, NULL, &i2, &e);
-      for (size_t i = 0; i < ns; i++) {
-        taken += i1[i].shortcut == 4;
-        if (s1[i].n != s2[i].n || s1[i].flags != s2[i].flags) {
-          same = 0;
-          continue;
-        }
-        for (size_t q = 0; q < s1[i].n; q++)
-          worst = fmax(worst, fabs(s1[i].p[q].y - s2[i].p[q].y) + fabs(s1[i].p[q].z - s2[i].p[q].z));
-        if (i2[i].props.area > 0)
-          warea = fmax(warea, fabs(i1[i].props.area / i2[i].props.area - 1));
-      }
+      deg(xi, 0, 0, 0.2 * hv * rp.T, r, 0, 0);
+      route_compare(&rp, xi, NULL, 0, 4, &taken, &same, &worst, &warea);
     }
   char id[64];
-  snprintf(id, sizeof id, "wetted-ring-%s", strstr(path, "box") ? "box" : strstr(path, "wig") ? "wigley" : "s60");
-  check_true(id, same && taken > 0 && worst <= 1e-12 * L && warea <= 1e-12,
+  snprintf(id, sizeof id, "wetted-ring-%s", hull_tag(path));
+  check_true(id, same && taken > 0 && worst <= 1e-12 * rp.L && warea <= 1e-12,
              "%s, heel -60..60: planes through the rings (%d sections) = the general walk "
-             "(points to %.1e Lpp, areas to %.1e)", path, taken, worst / L, warea);
-  tds_wetted_ws_free(w);
-  tds_wetted_ws_free(w2);
-  tds_hull_free(h);
+             "(points to %.1e Lpp, areas to %.1e)", path, taken, worst / rp.L, warea);
+  route_pair_close(&rp);
 }
 
 int main(void)
