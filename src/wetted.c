@@ -1002,11 +1002,11 @@ static long ring_in_plane(const tds_wetted_ws *w, long band, double c)
   return -1;
 }
 
-/* 1 if the plane is one of the mesh's rings (cut_loops takes it whole). */
-static int through_ring(const tds_wetted_ws *w, double c, int tie)
+/* The mesh ring the plane lies on (cut_loops takes it whole), or -1. */
+static long ring_through(const tds_wetted_ws *w, double c, int tie)
 {
   long band = find_band(w, c, tie);
-  return band >= 0 && ring_in_plane(w, band, c) >= 0;
+  return band >= 0 ? ring_in_plane(w, band, c) : -1;
 }
 
 static int cut_loops(tds_wetted_ws *w, double c, int tie, int *shortcut)
@@ -1459,6 +1459,48 @@ static void set_dry(tds_section *out, tds_section *hyd, tds_wetted_info *info, u
 
 /* ------------------------------------------------------ the mirror half */
 
+/* The half contour H[0 .. h-1] of a symmetric loop (from the deck edge of
+ * one side to beside the keel) clipped where z > zs, as clip_loop does,
+ * and its wet part completed by its mirror image into w->ap / w->arcs[0].
+ * Only the plain case: H dry at the deck edge, wet at the keel, one
+ * crossing between (the deck then stays dry).  Returns 1, 0 for the
+ * general route, -1 out of memory. */
+static int mirror_wet(tds_wetted_ws *w, const tds_pt *H, size_t h, double zs)
+{
+  /* wet where z > zs, as clip_loop (zs = 0 in calm water) */
+  if (!(H[0].z - zs <= 0) || !(H[h - 1].z - zs > 0))
+    return 0;
+  size_t i0 = 0;
+  for (size_t j = 1; j < h; j++)
+    if ((H[j - 1].z - zs > 0) != (H[j].z - zs > 0)) {
+      if (i0)
+        return 0; /* more than one crossing: the general route */
+      i0 = j;
+    }
+  size_t m = 2 * (h - i0 + 1);
+  int ok = 1;
+  GROW(w->ap, w->acap, m, ok);
+  GROW(w->arcs, w->arccap, 1, ok);
+  if (!ok)
+    return -1;
+  tds_pt *o = w->ap;
+  double fp = H[i0 - 1].z - zs, fq = H[i0].z - zs, u = fp / (fp - fq);
+  o[0].y = H[i0 - 1].y + u * (H[i0].y - H[i0 - 1].y);
+  o[0].z = zs;
+  for (size_t j = i0; j < h; j++)
+    o[1 + j - i0] = H[j];
+  for (size_t j = 0; j < m / 2; j++) {
+    o[m - 1 - j].y = -o[j].y;
+    o[m - 1 - j].z = o[j].z;
+  }
+  w->an = m;
+  w->narc = 1;
+  arc_rec *ar = &w->arcs[0];
+  ar->start = 0, ar->n = m, ar->seg = 0, ar->area = 0, ar->closed = 0;
+  w->nl = 1;
+  return 1;
+}
+
 /* A symmetric hull at a symmetric attitude (w->mirror, w->sym_att) in calm
  * water or under a surface level across the section (z = zs: a wave
  * travelling along x), the plane cutting one loop over consecutive ring bands
@@ -1515,38 +1557,22 @@ static int mirror_arc(tds_wetted_ws *w, double c, int tie, double zs)
     H[h++] = edge_cut(w, e * ng + k, (e + 1) * ng + k, c);
     ek = e;
   }
-  /* wet where z > zs, as clip_loop (zs = 0 in calm water) */
-  if (!(H[0].z - zs <= 0) || !(H[h - 1].z - zs > 0))
-    return 0;
-  size_t i0 = 0;
-  for (size_t j = 1; j < h; j++)
-    if ((H[j - 1].z - zs > 0) != (H[j].z - zs > 0)) {
-      if (i0)
-        return 0; /* more than one crossing: the general route */
-      i0 = j;
-    }
-  size_t m = 2 * (h - i0 + 1);
-  int ok = 1;
-  GROW(w->ap, w->acap, m, ok);
-  GROW(w->arcs, w->arccap, 1, ok);
-  if (!ok)
+  return mirror_wet(w, H, h, zs);
+}
+
+/* The mirror route for a plane through mesh ring r (upright, heave alone):
+ * the half ring, vertices 0 .. ng/2 - 1, is the half contour. */
+static int mirror_ring_arc(tds_wetted_ws *w, size_t r, double zs)
+{
+  const size_t ng = w->ng, nw = ng / 2;
+  if (nw > w->lcap && loop_reserve(w, nw) != TDS_OK)
     return -1;
-  tds_pt *o = w->ap;
-  double fp = H[i0 - 1].z - zs, fq = H[i0].z - zs, u = fp / (fp - fq);
-  o[0].y = H[i0 - 1].y + u * (H[i0].y - H[i0 - 1].y);
-  o[0].z = zs;
-  for (size_t j = i0; j < h; j++)
-    o[1 + j - i0] = H[j];
-  for (size_t j = 0; j < m / 2; j++) {
-    o[m - 1 - j].y = -o[j].y;
-    o[m - 1 - j].z = o[j].z;
+  tds_pt *H = w->lp;
+  for (size_t k = 0; k < nw; k++) {
+    steady_yz(&w->f, &w->xyz[3 * (r * ng + k)], &H[k].y, &H[k].z); /* (4.4) */
+    H[k].z -= w->h_g;
   }
-  w->an = m;
-  w->narc = 1;
-  arc_rec *ar = &w->arcs[0];
-  ar->start = 0, ar->n = m, ar->seg = 0, ar->area = 0, ar->closed = 0;
-  w->nl = 1;
-  return 1;
+  return mirror_wet(w, H, nw, zs);
 }
 
 /* One equivalent section: plane N'.x' = c, steady x1 = x1. */
@@ -1563,15 +1589,17 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
   out->x = x1 + w->lcg;
   /* (a wave along x alone, head or following seas: its surface is level
    * across the section, z = zs) */
-  int half = ring < 0 && w->mirror && w->sym_att && (!s.wave || s.ky == 0) &&
-                     !w->opts.walk_only && !through_ring(w, c, tie)
-                 ? mirror_arc(w, c, tie, s.wave ? surf_z(&s, 0) : 0.0)
-                 : 0;
+  int half = 0;
+  if (ring < 0 && w->mirror && w->sym_att && (!s.wave || s.ky == 0) && !w->opts.walk_only) {
+    double zs = s.wave ? surf_z(&s, 0) : 0.0;
+    long rr = ring_through(w, c, tie);
+    half = rr >= 0 ? mirror_ring_arc(w, (size_t)rr, zs) : mirror_arc(w, c, tie, zs);
+    info->shortcut = rr >= 0 ? 4 : 3;
+  }
   if (half < 0)
     return TDS_ENOMEM;
-  if (half) {
-    info->shortcut = 3;
-  } else {
+  if (!half) {
+    info->shortcut = 0;
     if ((ring >= 0 ? ring_loop(w, (size_t)ring) : cut_loops(w, c, tie, &info->shortcut)) != TDS_OK)
       return TDS_ENOMEM;
     w->an = 0;
