@@ -453,6 +453,17 @@ static int prepare_speed(lua_State *L, sim_box *b, double t1)
   return 0;
 }
 
+/* Ctrl-C: the run stops here and returns what ran.  The interrupt is
+ * consumed (flag and the shell's pending hook cleared), so the caller gets
+ * the simulation rather than an "interrupted!" error; a second Ctrl-C
+ * during the same command still ends the program, as in lua.c. */
+static void stop_run(lua_State *L, sim_box *b)
+{
+  b->interrupted = 1;
+  tds_interrupted = 0;
+  lua_sethook(L, NULL, 0, 0);
+}
+
 /* n steps; returns the number done (stops on Ctrl-C). */
 static lua_Integer do_steps(lua_State *L, sim_box *b, lua_Integer n, int progress)
 {
@@ -470,13 +481,7 @@ static lua_Integer do_steps(lua_State *L, sim_box *b, lua_Integer n, int progres
     double fext[6];
     if (tds_interrupted || call_controller(L, b, fext) ||
         prepare_speed(L, b, tds_td_state(b->td)->t + b->o.dt)) {
-      /* Ctrl-C: stop here and return what ran.  The interrupt is consumed
-       * (flag and the shell's pending hook cleared), so the caller gets the
-       * simulation rather than an "interrupted!" error; a second Ctrl-C
-       * during the same command still ends the program, as in lua.c. */
-      b->interrupted = 1;
-      tds_interrupted = 0;
-      lua_sethook(L, NULL, 0, 0);
+      stop_run(L, b);
       break;
     }
     tds_error err;
@@ -491,9 +496,7 @@ static lua_Integer do_steps(lua_State *L, sim_box *b, lua_Integer n, int progres
       lua_pushliteral(L, "time domain");
       if (call_or_stop(L, 3, 0)) { /* this step is kept */
         i++;
-        b->interrupted = 1;
-        tds_interrupted = 0;
-        lua_sethook(L, NULL, 0, 0);
+        stop_run(L, b);
         break;
       }
     }

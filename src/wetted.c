@@ -695,6 +695,22 @@ static unsigned tri_code(const tds_wetted_ws *w, int t)
   return (unsigned)w->side[tv[0]] | (unsigned)w->side[tv[1]] << 1 | (unsigned)w->side[tv[2]] << 2;
 }
 
+/* The point where the plane N'.x' = c cuts the edge from vertex a (+ side)
+ * to b (- side), in section coordinates (4.6), (4.4). */
+static tds_pt cut_point(const tds_wetted_ws *w, size_t a, size_t b, double c)
+{
+  double da = w->D[a] - c, db = w->D[b] - c;
+  double s = da / (da - db); /* da - db > 0 for a (+), b (-) */
+  s = s < 0 ? 0 : s > 1 ? 1 : s;
+  const double *xa = &w->xyz[3 * a], *xb = &w->xyz[3 * b];
+  double xp[3] = {xa[0] + s * (xb[0] - xa[0]), xa[1] + s * (xb[1] - xa[1]),
+                  xa[2] + s * (xb[2] - xa[2])};
+  tds_pt q;
+  steady_yz(&w->f, xp, &q.y, &q.z);
+  q.z -= w->h_g;
+  return q;
+}
+
 /* Walk one closed loop from crossing triangle t0 (4.5)-(4.6). */
 static int walk(tds_wetted_ws *w, int t0, double c)
 {
@@ -706,19 +722,9 @@ static int walk(tds_wetted_ws *w, int t0, double c)
     if (j < 0) /* cannot happen on a closed oriented mesh */
       break;
     const int *tv = &w->tri[3 * t];
-    int a = tv[j], b = tv[j == 2 ? 0 : j + 1];
-    double da = w->D[a] - c, db = w->D[b] - c;
-    double s = da / (da - db); /* (4.6); da - db > 0 for a (+), b (-) */
-    s = s < 0 ? 0 : s > 1 ? 1 : s;
-    const double *xa = &w->xyz[3 * a], *xb = &w->xyz[3 * b];
-    double xp[3] = {xa[0] + s * (xb[0] - xa[0]), xa[1] + s * (xb[1] - xa[1]),
-                    xa[2] + s * (xb[2] - xa[2])};
-    double ys, zs;
-    steady_yz(&w->f, xp, &ys, &zs); /* (4.4) */
     if (w->ln == w->lcap && loop_reserve(w, w->ln + 1) != TDS_OK)
       return TDS_ENOMEM;
-    w->lp[w->ln].y = ys;
-    w->lp[w->ln].z = zs - w->h_g;
+    w->lp[w->ln] = cut_point(w, (size_t)tv[j], (size_t)tv[j == 2 ? 0 : j + 1], c);
     w->lt[w->ln] = w->ttype[t];
     w->ln++;
     t = w->nb[3 * t + j] / 3;
@@ -765,25 +771,13 @@ static int band_loop(tds_wetted_ws *w, size_t r, double c)
   size_t ng = w->ng, m = 2 * ng;
   if (m > w->lcap && loop_reserve(w, m) != TDS_OK)
     return TDS_ENOMEM;
-  const double *D = w->D, *X = w->xyz;
   size_t base = r * ng;
   for (size_t k = 0; k < ng; k++) {
     size_t k1 = k + 1 == ng ? 0 : k + 1;
     size_t dk = w->diag[k] ? k1 : k, dk1 = w->diag[k] ? k : k1; /* the diagonal's ends */
     size_t va[2] = {base + k, base + dk}, vb[2] = {base + ng + k, base + ng + dk1};
-    for (int e = 0; e < 2; e++) { /* edge (r,k)-(r+1,k), then the quad's diagonal */
-      size_t a = va[e], b = vb[e];
-      double da = D[a] - c, db = D[b] - c;
-      double s = da / (da - db);
-      s = s < 0 ? 0 : s > 1 ? 1 : s;
-      const double *xa = &X[3 * a], *xb = &X[3 * b];
-      double xp[3] = {xa[0] + s * (xb[0] - xa[0]), xa[1] + s * (xb[1] - xa[1]),
-                      xa[2] + s * (xb[2] - xa[2])};
-      double ys, zs;
-      steady_yz(&w->f, xp, &ys, &zs); /* (4.4) */
-      w->lp[2 * k + (size_t)e].y = ys;
-      w->lp[2 * k + (size_t)e].z = zs - w->h_g;
-    }
+    for (int e = 0; e < 2; e++) /* edge (r,k)-(r+1,k), then the quad's diagonal */
+      w->lp[2 * k + (size_t)e] = cut_point(w, va[e], vb[e], c);
     /* segments into point 2k (from the diagonal of quad k-1) and into 2k+1
      * (within quad k): the deck is quad ng-1 */
     w->lt[2 * k] = k == 0 ? w->ttype[2 * (base + ng - 1)] : w->ttype[2 * (base + k - 1)];
@@ -840,23 +834,10 @@ static long find_band(const tds_wetted_ws *w, double c, int tie)
 }
 
 /* The cut of edge a-b (opposite sides) in the section plane, interpolated
- * from its + end as the walk does (4.6), (4.4). */
+ * from its + end as the walk does (the side array oriented the edge). */
 static tds_pt edge_cut(const tds_wetted_ws *w, size_t a, size_t b, double c)
 {
-  if (!w->side[a]) {
-    size_t t = a;
-    a = b, b = t;
-  }
-  double da = w->D[a] - c, db = w->D[b] - c;
-  double s = da / (da - db);
-  s = s < 0 ? 0 : s > 1 ? 1 : s;
-  const double *xa = &w->xyz[3 * a], *xb = &w->xyz[3 * b];
-  double xp[3] = {xa[0] + s * (xb[0] - xa[0]), xa[1] + s * (xb[1] - xa[1]),
-                  xa[2] + s * (xb[2] - xa[2])};
-  tds_pt q;
-  steady_yz(&w->f, xp, &q.y, &q.z);
-  q.z -= w->h_g;
-  return q;
+  return w->side[a] ? cut_point(w, a, b, c) : cut_point(w, b, a, c);
 }
 
 /* Ring-band layout, sides falling at most once along each column
@@ -956,6 +937,20 @@ static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_
   return 1;
 }
 
+/* The ring-band groups whose boxes hold the plane N'.x' = c: the first and
+ * last, and how many (gfirst = ngroup when none). */
+static void groups_reached(const tds_wetted_ws *w, double c, size_t *gfirst, size_t *glast,
+                           size_t *nbox)
+{
+  *gfirst = w->ngroup, *glast = 0, *nbox = 0;
+  for (size_t g = 0; g < w->ngroup; g++)
+    if (w->glo[g] <= c && c <= w->ghi[g]) {
+      if (*gfirst == w->ngroup)
+        *gfirst = g;
+      *glast = g, (*nbox)++;
+    }
+}
+
 /* Vertex sides for the groups the plane can reach (their boxes hold c):
  * |d| <= eps counts as on the plane (a vertex placed on it up to rounding,
  * e.g. a cap centroid) and goes to the side tie says, a consistent
@@ -966,13 +961,10 @@ static size_t classify(tds_wetted_ws *w, double c, int tie, size_t *gfirst, size
                        size_t *nbox)
 {
   size_t nc = 0;
-  *gfirst = w->ngroup, *glast = 0, *nbox = 0;
+  groups_reached(w, c, gfirst, glast, nbox);
   double lo = c - w->eps, hi = c + w->eps;
-  for (size_t g = 0; g < w->ngroup; g++)
+  for (size_t g = *gfirst; g < w->ngroup && g <= *glast; g++)
     if (w->glo[g] <= c && c <= w->ghi[g]) {
-      if (*gfirst == w->ngroup)
-        *gfirst = g;
-      *glast = g, (*nbox)++;
       ensure_D(w, g);
       unsigned np = 0, nv = (unsigned)(w->gv0[g + 1] - w->gv0[g]);
       for (size_t q = w->gv0[g]; q < w->gv0[g + 1]; q++) {
@@ -1520,13 +1512,8 @@ static int mirror_arc(tds_wetted_ws *w, double c, int tie, double zs)
 {
   /* the groups reached, from their boxes; the sides of the half's ring
    * vertices only (classify's test, ensure_D's dot product) */
-  size_t gfirst = w->ngroup, glast = 0, nbox = 0;
-  for (size_t g = 0; g < w->ngroup; g++)
-    if (w->glo[g] <= c && c <= w->ghi[g]) {
-      if (gfirst == w->ngroup)
-        gfirst = g;
-      glast = g, nbox++;
-    }
+  size_t gfirst, glast, nbox;
+  groups_reached(w, c, &gfirst, &glast, &nbox);
   const size_t ng = w->ng, nw = ng / 2;
   if (gfirst == w->ngroup || gfirst == 0 || glast >= w->nring)
     return 0;
