@@ -35,10 +35,13 @@ static int clip(const tds_hull *h, const double xi[6], tds_frame *f, tds_meshcli
   tds_meshclip_plane pl = {.n = n, .c = hG - xi[2], .eu = eu, .ev = ev, .o = o, .dist = dist,
                            .wet = wet};
   tds_meshclip_banded(bands, m->xyz, m->nvert, m->tri, m->tri_pre, m->ntri, &pl, res);
-  /* Deck edge: ring vertices 0 and ng-1 below water. */
+  /* Deck edge: ring vertices 0 and ng-1 below water (the band route sets
+   * every vertex's flag, not every depth). */
   int deck = 0;
+  const size_t ng = m->ng;
   for (size_t r = 0; r < m->nring && !deck; r++)
-    deck = dist[r * m->ng] > 0 || dist[r * m->ng + m->ng - 1] > 0;
+    deck = bands && wet ? wet[r * ng] || wet[r * ng + ng - 1]
+                        : dist[r * ng] > 0 || dist[r * ng + ng - 1] > 0;
   return deck;
 }
 

@@ -1,6 +1,7 @@
 /* meshclip.c — see meshclip.h. */
 #include "meshclip.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -76,10 +77,45 @@ void tds_meshclip_precompute(const double *xyz, const int *tri, size_t ntri, dou
  * when pre is used) on the wet side: its fan into r, its cut edge into the
  * lid integrals. */
 static void clip_tri(const double *xyz, const int *ix, const double d[3], const double *p0,
-                     const tds_meshclip_plane *pl, tds_meshclip_result *r)
+                     const double *pt, const tds_meshclip_plane *pl, tds_meshclip_result *r)
 {
+  int wet = (d[0] > 0) + (d[1] > 0) + (d[2] > 0);
+  if (pt && wet < 3) {
+    /* With the triangle's invariants pt (tds_meshclip_precompute): the
+     * piece at the lone vertex (the wet one, or the dry one) is a triangle
+     * (a, pb, pc) of the same orientation and of area sb sc A; the wet
+     * part is that piece, or the whole triangle less it. */
+    const int i = wet == 1 ? (d[0] > 0 ? 0 : d[1] > 0 ? 1 : 2)
+                           : (d[0] > 0 ? (d[1] > 0 ? 2 : 1) : 0);
+    const int i1 = i == 2 ? 0 : i + 1, i2 = i1 == 2 ? 0 : i1 + 1;
+    const double *a = &xyz[3 * ix[i]], *b = &xyz[3 * ix[i1]], *c = &xyz[3 * ix[i2]];
+    const double da = d[i], sb = da / (da - d[i1]), sc = da / (da - d[i2]);
+    double qa[3], pb[3], pc[3];
+    for (int k = 0; k < 3; k++) {
+      qa[k] = a[k] - p0[k];
+      pb[k] = a[k] + sb * (b[k] - a[k]) - p0[k];
+      pc[k] = a[k] + sc * (c[k] - a[k]) - p0[k];
+    }
+    double v = det3(qa, pb, pc) / 6.0, area = sb * sc * pt[7];
+    double m[3];
+    for (int k = 0; k < 3; k++)
+      m[k] = v * (4 * p0[k] + qa[k] + pb[k] + pc[k]) / 4.0;
+    if (wet == 2) { /* the whole triangle less the dry corner */
+      const double vf = (pt[0] - (p0[0] * pt[1] + p0[1] * pt[2] + p0[2] * pt[3])) / 6.0;
+      v = vf - v, area = pt[7] - area;
+      for (int k = 0; k < 3; k++)
+        m[k] = vf * (p0[k] + pt[4 + k]) / 4.0 - m[k];
+    }
+    r->volume += v;
+    for (int k = 0; k < 3; k++)
+      r->mom[k] += m[k];
+    r->wetted_area += area;
+    if (pl->eu) /* the lid runs the cut edge backwards: from the entry to the exit */
+      add_lid_edge(pl, wet == 1 ? pc : pb, wet == 1 ? pb : pc, r);
+    return;
+  }
   double q[4][3];
-  int m = 0, wet = (d[0] > 0) + (d[1] > 0) + (d[2] > 0);
+  int m = 0;
   double entry[3] = {0, 0, 0}, exitp[3] = {0, 0, 0};
   for (int k = 0; k < 3; k++) {
     const double *a = &xyz[3 * ix[k]], *b = &xyz[3 * ix[(k + 1) % 3]];
@@ -142,7 +178,7 @@ static inline void one_tri(const double *xyz, const int *tri, const double *pre,
     f->a += p[7];
     return;
   }
-  clip_tri(xyz, ix, d, p0, pl, r);
+  clip_tri(xyz, ix, d, p0, pre ? pre + 8 * t : NULL, pl, r);
 }
 
 void tds_meshclip(const double *xyz, size_t nvert, const int *tri, const double *pre, size_t ntri,
@@ -175,7 +211,46 @@ struct tds_meshclip_bands {
   double *cum;                 /* NB per band triangle: sums from the band's first triangle */
   int mirror;                  /* ring vertex (r, ng-1-k) is (r, k) with y -> -y, and quad
                                 * ng-2-k is quad k's mirror image, diagonal included */
+  /* Ring halves (k = 0 .. ng/2 - 1 and ng/2 .. ng - 1 of a ring at one x):
+   * the cone of their edges' directions in the ring plane, as its two
+   * bounding unit vectors (y, z), and the shortest edge; cone_ok 0 when the
+   * edges span half a turn or more (a concave ring) or the ring is not
+   * planar.  Depth n·x - c along such a half changes by n·e along each edge
+   * e: when n's (y, z) part has one sign against both bounding vectors the
+   * depth is strictly monotone, and the waterline is found by bisection. */
+  unsigned char *cone_ok; /* 2 per ring */
+  double *cone;           /* 5 per ring half: e_min y z, e_max y z, 1 / shortest edge */
+  int use_cones;          /* tds_meshclip_bands_set_cones */
+  double scale;           /* max |x| over the mesh */
 };
+
+/* The edge cone of ring half (r, h): 1 and c[0..4] set, or 0. */
+static int half_cone(const double *xyz, size_t r, size_t ng, size_t h, double *c)
+{
+  const size_t nw = ng / 2, k0 = r * ng + h * nw;
+  double ry = 0, rz = 0, lo = 0, hi = 0, lmin = INFINITY;
+  for (size_t k = 0; k + 1 < nw; k++) {
+    const double *a = &xyz[3 * (k0 + k)], *b = a + 3;
+    double dy = b[1] - a[1], dz = b[2] - a[2], l = hypot(dy, dz);
+    if (!(l > 0) || a[0] != xyz[3 * k0] || b[0] != xyz[3 * k0])
+      return 0;
+    dy /= l, dz /= l;
+    lmin = fmin(lmin, l);
+    if (k == 0) {
+      ry = dy, rz = dz;
+      continue;
+    }
+    double ang = atan2(ry * dz - rz * dy, ry * dy + rz * dz); /* from the first edge */
+    lo = fmin(lo, ang), hi = fmax(hi, ang);
+  }
+  if (!(hi - lo < 2.8) || !(lmin < INFINITY)) /* 2.8 rad: under half a turn with margin */
+    return 0;
+  const double th0 = atan2(rz, ry);
+  c[0] = cos(th0 + lo), c[1] = sin(th0 + lo);
+  c[2] = cos(th0 + hi), c[3] = sin(th0 + hi);
+  c[4] = 1 / lmin;
+  return 1;
+}
 
 /* The diagonal of quad k of band r: the two vertices its triangles share. */
 static void quad_diag(const int *tri, size_t r, size_t ng, size_t k, int d[2])
@@ -246,10 +321,20 @@ tds_meshclip_bands *tds_meshclip_bands_new(const double *xyz, size_t nvert, cons
   b->nring = nring, b->ng = ng, b->nband_tri = nbt;
   b->mirror = nvert >= nring * ng + 2 && mesh_mirrored(xyz, tri, nring, ng);
   b->cum = malloc(nbt * NB * sizeof *b->cum);
-  if (!b->cum) {
-    free(b);
+  b->cone_ok = calloc(2 * nring, 1);
+  b->cone = calloc(10 * nring, sizeof *b->cone);
+  if (!b->cum || !b->cone_ok || !b->cone) {
+    tds_meshclip_bands_free(b);
     return NULL;
   }
+  for (size_t v = 0; v < nvert; v++)
+    for (int d = 0; d < 3; d++)
+      b->scale = fmax(b->scale, fabs(xyz[3 * v + d]));
+  b->use_cones = 1;
+  if (ng % 2 == 0 && ng >= 6)
+    for (size_t r = 1; r + 1 < nring; r++) /* the end rings carry the caps: evaluated whole */
+      for (size_t h = 0; h < 2; h++)
+        b->cone_ok[2 * r + h] = (unsigned char)half_cone(xyz, r, ng, h, &b->cone[5 * (2 * r + h)]);
   for (size_t t = 0; t < nbt; t++) {
     const double *p = pre + 8 * t;
     double x[NB];
@@ -275,7 +360,15 @@ void tds_meshclip_bands_free(tds_meshclip_bands *b)
   if (!b)
     return;
   free(b->cum);
+  free(b->cone_ok);
+  free(b->cone);
   free(b);
+}
+
+void tds_meshclip_bands_set_cones(tds_meshclip_bands *b, int on)
+{
+  if (b)
+    b->use_cones = on != 0;
 }
 
 /* Add band triangles t0 .. t1-1 (fully wet, same band) to f. */
@@ -298,7 +391,9 @@ typedef struct {
   const tds_meshclip_bands *b;
   const double *xyz;
   const int *tri;
-  const double *pre, *dist, *p0;
+  const double *pre;
+  double *dist;
+  const double *p0;
   const tds_meshclip_plane *pl;
   wetsum *f;
   tds_meshclip_result *r;
@@ -313,6 +408,16 @@ static void banded_wet(void *ctx, size_t t0, size_t t1)
 static void banded_cut(void *ctx, size_t t)
 {
   banded_ctx *c = ctx;
+  /* the quad's depths (a ring half found by bisection has its flags only),
+   * by the vertex pass's arithmetic */
+  const size_t ng = c->b->ng, q = t / 2, r = q / ng, k = q % ng, k1 = k + 1 < ng ? k + 1 : 0;
+  const size_t vs[4] = {r * ng + k, r * ng + k1, (r + 1) * ng + k, (r + 1) * ng + k1};
+  const double *n = c->pl->n;
+  const double n0 = n[0], n1 = n[1], n2 = n[2], cc = c->pl->c;
+  for (int i = 0; i < 4; i++) {
+    const double *x = &c->xyz[3 * vs[i]];
+    c->dist[vs[i]] = n0 * x[0] + n1 * x[1] + n2 * x[2] - cc;
+  }
   one_tri(c->xyz, c->tri, c->pre, t, c->dist, c->p0, c->pl, c->f, c->r);
   one_tri(c->xyz, c->tri, c->pre, t + 1, c->dist, c->p0, c->pl, c->f, c->r);
 }
@@ -354,27 +459,64 @@ void tds_meshclip_banded(const tds_meshclip_bands *b, const double *xyz, size_t 
   const int half = b->mirror && n1 == 0 &&
                    (!pl->eu || (pl->eu[1] == 0 && pl->ev[0] == 0 && pl->ev[2] == 0 && pl->o[1] == 0));
   const size_t ng = b->ng, nw = ng / 2, nrv = b->nring * ng;
-  if (half) {
-    for (size_t r0 = 0; r0 < nrv; r0 += ng)
-      for (size_t v = r0; v < r0 + nw; v++) {
-        const double *x = &xyz[3 * v];
-        double d = n0 * x[0] + n1 * x[1] + n2 * x[2] - c;
-        size_t u = r0 + ng - 1 - (v - r0);
-        dist[v] = dist[u] = d;
-        wf[v] = wf[u] = d > 0;
+  /* Vertex sides, ring half by ring half: by bisection where the depth is
+   * strictly monotone along the half (the flags only; banded_cut finds the
+   * depths of the quads it clips), else every vertex.  With the mirror
+   * half, the starboard half copies the port half. */
+  const double thr = 64 * DBL_EPSILON * (2 * b->scale + fabs(c));
+#define DEPTH(v) (n0 * xyz[3 * (v)] + n1 * xyz[3 * (v) + 1] + n2 * xyz[3 * (v) + 2] - c)
+  for (size_t r0 = 0, ri = 0; r0 < nrv; r0 += ng, ri++)
+    for (size_t h = 0; h < (half ? 1u : 2u); h++) {
+      const size_t k0 = r0 + h * nw, len = h ? ng - nw : nw;
+      int dir = 0;
+      if (b->use_cones && b->cone_ok[2 * ri + h]) {
+        const double *cn = &b->cone[5 * (2 * ri + h)], t = thr * cn[4];
+        const double s0 = n1 * cn[0] + n2 * cn[1], s1 = n1 * cn[2] + n2 * cn[3];
+        dir = s0 > t && s1 > t ? 1 : s0 < -t && s1 < -t ? -1 : 0;
       }
-    for (size_t v = nrv; v < nvert; v++) {
-      const double *x = &xyz[3 * v];
-      dist[v] = n0 * x[0] + n1 * x[1] + n2 * x[2] - c;
-      wf[v] = dist[v] > 0;
+      if (dir) { /* wet: a suffix (depth rising along k) or a prefix */
+        const int rise = dir > 0;
+        size_t j; /* the first index of the other side */
+        if ((DEPTH(k0 + len - 1) > 0) != rise)
+          j = len;
+        else if ((DEPTH(k0) > 0) == rise)
+          j = 0;
+        else {
+          size_t lo = 0, hi = len - 1;
+          while (hi - lo > 1) {
+            size_t mid = (lo + hi) / 2;
+            if ((DEPTH(k0 + mid) > 0) == rise)
+              hi = mid;
+            else
+              lo = mid;
+          }
+          j = hi;
+        }
+        memset(wf + k0, !rise, j);
+        memset(wf + k0 + j, rise, len - j);
+        if (half) { /* vertex r0 + ng - 1 - k mirrors k */
+          memset(wf + r0 + ng - j, !rise, j);
+          memset(wf + r0 + nw, rise, len - j);
+        }
+        r->nbisect++;
+        continue;
+      }
+      for (size_t v = k0; v < k0 + len; v++) {
+        double d = DEPTH(v);
+        dist[v] = d;
+        wf[v] = d > 0;
+        if (half) {
+          size_t u = r0 + ng - 1 - (v - r0);
+          dist[u] = d;
+          wf[u] = d > 0;
+        }
+      }
     }
-  } else {
-    for (size_t v = 0; v < nvert; v++) {
-      const double *x = &xyz[3 * v];
-      dist[v] = n0 * x[0] + n1 * x[1] + n2 * x[2] - c;
-      wf[v] = dist[v] > 0;
-    }
+  for (size_t v = nrv; v < nvert; v++) {
+    dist[v] = DEPTH(v);
+    wf[v] = dist[v] > 0;
   }
+#undef DEPTH
   wetsum f = {0, 0, 0, 0, 0};
   banded_ctx cx = {b, xyz, tri, pre, dist, p0, pl, &f, r};
   if (half) {

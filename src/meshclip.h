@@ -19,6 +19,7 @@ typedef struct {
   double wetted_area; /* m^2 */
   double wpa, wu, wv, wuu, wuv, wvv; /* lid: ∫dA, ∫u, ∫v, ∫u², ∫uv, ∫v² */
   size_t ncut;        /* cut segments (0: no waterplane) */
+  size_t nbisect;     /* tds_meshclip_banded: ring halves whose waterline was bisected */
 } tds_meshclip_result;
 
 typedef struct {
@@ -54,6 +55,15 @@ typedef struct tds_meshclip_bands tds_meshclip_bands;
 tds_meshclip_bands *tds_meshclip_bands_new(const double *xyz, size_t nvert, const int *tri,
                                            const double *pre, size_t ntri, size_t nring, size_t ng);
 void tds_meshclip_bands_free(tds_meshclip_bands *b);
+/* Ring halves (k < ng/2 and k >= ng/2) whose edges' directions lie in a
+ * cone under half a turn (checked once) have, for planes whose normal's
+ * (y, z) part lies strictly on one side of that cone, a depth strictly
+ * monotone along k: their waterline is then bisected (a few depths
+ * instead of one per vertex) and only the clipped quads' depths are
+ * formed.  The flags are those of the vertex-by-vertex pass (the depths
+ * differ by more than their rounding), so the results are the same bit
+ * for bit.  On by default; off (0) for comparisons. */
+void tds_meshclip_bands_set_cones(tds_meshclip_bands *b, int on);
 void tds_meshclip_banded(const tds_meshclip_bands *b, const double *xyz, size_t nvert,
                          const int *tri, const double *pre, size_t ntri,
                          const tds_meshclip_plane *pl, tds_meshclip_result *res);
