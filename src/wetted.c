@@ -59,6 +59,8 @@ struct tds_wetted_ws {
   double *rbox;         /* 6 per ring */
   double *rlo, *rhi;    /* per attitude: N'.x' range of each ring */
   double *pmin, *smax;  /* prefix min of rlo, suffix max of rhi */
+  unsigned *rstamp;     /* D of ring r valid when rstamp[r] == astamp */
+  unsigned *rplus;      /* classify: ring r's vertices on the + side */
   double dcap[2];       /* N'.x' of the fore and aft cap centroids */
   int mirror;           /* ring vertex (r, ng-1-k) is the mirror image (y -> -y) of (r, k),
                          * the quads' diagonals mirrored too */
@@ -405,7 +407,9 @@ int tds_wetted_ws_create(const tds_wetted_geom *g, tds_wetted_ws **out, tds_erro
     w->rhi = malloc(nr * sizeof *w->rhi);
     w->pmin = malloc(nr * sizeof *w->pmin);
     w->smax = malloc(nr * sizeof *w->smax);
-    if (!w->rbox || !w->rlo || !w->rhi || !w->pmin || !w->smax) {
+    w->rstamp = calloc(nr, sizeof *w->rstamp);
+    w->rplus = calloc(nr, sizeof *w->rplus);
+    if (!w->rbox || !w->rlo || !w->rhi || !w->pmin || !w->smax || !w->rstamp || !w->rplus) {
       rc = tds_error_set(err, TDS_ENOMEM, "wetted: out of memory");
       goto fail;
     }
@@ -530,6 +534,8 @@ void tds_wetted_ws_free(tds_wetted_ws *w)
   free(w->rhi);
   free(w->pmin);
   free(w->smax);
+  free(w->rstamp);
+  free(w->rplus);
   free(w->lp);
   free(w->lf);
   free(w->lt);
@@ -616,8 +622,27 @@ static void surface_moments(const surface *s, double ya, double yb, double *a, d
 
 /* ------------------------------------------------------------- the cut */
 
+/* N'.x' of ring r's vertices, once per attitude (ring layout). */
+static void ensure_ring_D(tds_wetted_ws *w, size_t r)
+{
+  if (w->rstamp[r] == w->astamp)
+    return;
+  w->rstamp[r] = w->astamp;
+  const double *N = w->N, *x = w->xyz;
+  for (size_t v = r * w->ng; v < (r + 1) * w->ng; v++)
+    w->D[v] = N[0] * x[3 * v] + N[1] * x[3 * v + 1] + N[2] * x[3 * v + 2];
+}
+
+/* N'.x' of group g's vertices, once per attitude: a ring band's are its
+ * two rings' (shared with the next band's), a cap's or a mesh without the
+ * ring layout's its own list. */
 static void ensure_D(tds_wetted_ws *w, size_t g)
 {
+  if (w->bands && g >= 1 && g < w->nring) {
+    ensure_ring_D(w, g - 1);
+    ensure_ring_D(w, g);
+    return;
+  }
   if (w->gstamp[g] == w->astamp)
     return;
   w->gstamp[g] = w->astamp;
@@ -661,6 +686,8 @@ static void new_attitude(tds_wetted_ws *w, const double xi[6])
   w->sym_att = rr[1] == 0 && rr[3] == 0 && rr[5] == 0 && rr[7] == 0 && w->f.t[1] == 0;
   if (++w->astamp == 0) {
     memset(w->gstamp, 0, w->ngroup * sizeof *w->gstamp);
+    if (w->rstamp)
+      memset(w->rstamp, 0, w->nring * sizeof *w->rstamp);
     w->astamp = 1;
   }
   for (size_t g = 0; g < w->ngroup; g++)
@@ -963,9 +990,31 @@ static size_t classify(tds_wetted_ws *w, double c, int tie, size_t *gfirst, size
   size_t nc = 0;
   groups_reached(w, c, gfirst, glast, nbox);
   double lo = c - w->eps, hi = c + w->eps;
+  long last = -1; /* ring layout: the rings classified so far (in order) */
   for (size_t g = *gfirst; g < w->ngroup && g <= *glast; g++)
     if (w->glo[g] <= c && c <= w->ghi[g]) {
       ensure_D(w, g);
+      if (w->bands && g >= 1 && g < w->nring) { /* a band: its two rings, each once */
+        const size_t ng = w->ng;
+        for (size_t r = g - 1; r <= g; r++) {
+          if ((long)r <= last)
+            continue;
+          last = (long)r;
+          unsigned np = 0;
+          const double *D = w->D + r * ng;
+          unsigned char *sd = w->side + r * ng;
+          for (size_t k = 0; k < ng; k++) {
+            unsigned char t = D[k] > hi || (tie && D[k] >= lo);
+            sd[k] = t;
+            np += t;
+          }
+          w->rplus[r] = np;
+        }
+        const unsigned np = w->rplus[g - 1] + w->rplus[g];
+        if (np != 0 && np != 2 * ng)
+          w->cand[nc++] = (int)g;
+        continue;
+      }
       unsigned np = 0, nv = (unsigned)(w->gv0[g + 1] - w->gv0[g]);
       for (size_t q = w->gv0[g]; q < w->gv0[g + 1]; q++) {
         double d = w->D[w->gv[q]];
