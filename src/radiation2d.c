@@ -605,6 +605,29 @@ static int gram_schmidt(tds_rad2d_ws *w, const double *R, size_t ld, size_t c0, 
   return TDS_OK;
 }
 
+/* build's sums tr_i += Σ_j j c_j Re q_{mb+j+2i}, ti the same with Im, for
+ * n_mp = 12 (the default): the same products added in the same order as
+ * the axpy loop, the 24 sums held in registers over j. */
+static void table12(const double *c, size_t nc, size_t mb, const double *er, const double *ei,
+                    const double *orr, const double *oi, double *restrict tr,
+                    double *restrict ti)
+{
+  double ar[12], ai[12];
+  for (int i = 0; i < 12; i++)
+    ar[i] = tr[i], ai[i] = ti[i];
+  for (size_t j = 1; j < nc; j++) {
+    const double bj = (double)j * c[j];
+    if (bj == 0)
+      continue;
+    const size_t n0 = mb + j;
+    const double *sr = (n0 % 2 ? orr : er) + n0 / 2, *si = (n0 % 2 ? oi : ei) + n0 / 2;
+    for (int i = 0; i < 12; i++)
+      ar[i] += bj * sr[i], ai[i] += bj * si[i];
+  }
+  for (int i = 0; i < 12; i++)
+    tr[i] = ar[i], ti[i] = ai[i];
+}
+
 /* Fill the augmented matrix w->aug (n x ld, ld = ncol + NRHS): weighted
  * stream functions of the multipoles m = 2..M, the constant, then the
  * right-hand sides (Im parts of the source and dipole, then the modes);
@@ -652,15 +675,18 @@ static void build(tds_rad2d_ws *w, const tds_mapping *m, int hf, double k, size_
           tr[i] = -(n1 % 2 ? orr[n1 / 2] : er[n1 / 2]);
           ti[i] = -(n1 % 2 ? oi[n1 / 2] : ei[n1 / 2]);
         }
-        for (size_t j = 1; j < nc; j++) {
-          const double bj = (double)j * m->c[j];
-          if (bj == 0)
-            continue;
-          const size_t n0 = mb + j; /* m + j at i = 0 */
-          const double *sr = (n0 % 2 ? orr : er) + n0 / 2, *si = (n0 % 2 ? oi : ei) + n0 / 2;
-          axpy(n_mp, bj, sr, tr);
-          axpy(n_mp, bj, si, ti);
-        }
+        if (n_mp == 12) /* the default: accumulators in registers */
+          table12(m->c, nc, mb, er, ei, orr, oi, tr, ti);
+        else
+          for (size_t j = 1; j < nc; j++) {
+            const double bj = (double)j * m->c[j];
+            if (bj == 0)
+              continue;
+            const size_t n0 = mb + j; /* m + j at i = 0 */
+            const double *sr = (n0 % 2 ? orr : er) + n0 / 2, *si = (n0 % 2 ? oi : ei) + n0 / 2;
+            axpy(n_mp, bj, sr, tr);
+            axpy(n_mp, bj, si, ti);
+          }
         for (size_t i = 0; i < n_mp; i++) {
           const size_t mm = mb + 2 * i;
           c4[mm - 2] = pr[mm];
