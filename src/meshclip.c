@@ -35,18 +35,28 @@ static void add_polygon(double q[][3], int m, const double *p0, tds_meshclip_res
   }
 }
 
-static void add_lid_edge(const tds_meshclip_plane *pl, const double *e, const double *x,
-                         tds_meshclip_result *r)
+/* The reference point p0 = c n on the plane, as the clip passes it: p0[0..2]
+ * its position, p0[3..4] its lid coordinates eu·(p0 - o), ev·(p0 - o)
+ * (taken once per plane). */
+static void set_ref(const tds_meshclip_plane *pl, double p0[5])
 {
-  /* e, x relative to p0; plane coordinates relative to pl->o */
-  double a[3], b[3];
   for (int d = 0; d < 3; d++)
-    a[d] = e[d], b[d] = x[d];
-  double po[3];
-  for (int d = 0; d < 3; d++)
-    po[d] = pl->c * pl->n[d] - pl->o[d];
-  double u0 = dot3(pl->eu, a) + dot3(pl->eu, po), v0 = dot3(pl->ev, a) + dot3(pl->ev, po);
-  double u1 = dot3(pl->eu, b) + dot3(pl->eu, po), v1 = dot3(pl->ev, b) + dot3(pl->ev, po);
+    p0[d] = pl->c * pl->n[d];
+  p0[3] = p0[4] = 0;
+  if (pl->eu) {
+    double po[3];
+    for (int d = 0; d < 3; d++)
+      po[d] = pl->c * pl->n[d] - pl->o[d];
+    p0[3] = dot3(pl->eu, po), p0[4] = dot3(pl->ev, po);
+  }
+}
+
+static void add_lid_edge(const tds_meshclip_plane *pl, const double *p0, const double *a,
+                         const double *b, tds_meshclip_result *r)
+{
+  /* a, b relative to p0; plane coordinates relative to pl->o */
+  double u0 = dot3(pl->eu, a) + p0[3], v0 = dot3(pl->ev, a) + p0[4];
+  double u1 = dot3(pl->eu, b) + p0[3], v1 = dot3(pl->ev, b) + p0[4];
   double cr = u0 * v1 - u1 * v0;
   r->wpa += cr / 2;
   r->wu += (u0 + u1) * cr / 6;
@@ -111,7 +121,7 @@ static void clip_tri(const double *xyz, const int *ix, const double d[3], const 
       r->mom[k] += m[k];
     r->wetted_area += area;
     if (pl->eu) /* the lid runs the cut edge backwards: from the entry to the exit */
-      add_lid_edge(pl, wet == 1 ? pc : pb, wet == 1 ? pb : pc, r);
+      add_lid_edge(pl, p0, wet == 1 ? pc : pb, wet == 1 ? pb : pc, r);
     return;
   }
   double q[4][3];
@@ -137,7 +147,7 @@ static void clip_tri(const double *xyz, const int *ix, const double d[3], const 
   }
   add_polygon(q, m, p0, r);
   if (wet < 3 && pl->eu)
-    add_lid_edge(pl, entry, exitp, r); /* the lid runs the cut edge backwards */
+    add_lid_edge(pl, p0, entry, exitp, r); /* the lid runs the cut edge backwards */
 }
 
 /* Sums of the fully wet triangles (kept apart from the clipped ones: they
@@ -186,7 +196,8 @@ void tds_meshclip(const double *xyz, size_t nvert, const int *tri, const double 
 {
   memset(r, 0, sizeof *r);
   const double *n = pl->n;
-  double p0[3] = {pl->c * n[0], pl->c * n[1], pl->c * n[2]};
+  double p0[5];
+  set_ref(pl, p0);
   double *dist = pl->dist;
   for (size_t v = 0; v < nvert; v++)
     dist[v] = dot3(n, &xyz[3 * v]) - pl->c;
@@ -447,7 +458,8 @@ void tds_meshclip_banded(const tds_meshclip_bands *b, const double *xyz, size_t 
   }
   memset(r, 0, sizeof *r);
   const double *n = pl->n;
-  double p0[3] = {pl->c * n[0], pl->c * n[1], pl->c * n[2]};
+  double p0[5];
+  set_ref(pl, p0);
   double *dist = pl->dist;
   const double n0 = n[0], n1 = n[1], n2 = n[2], c = pl->c;
   unsigned char *wf = pl->wet;

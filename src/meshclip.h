@@ -12,6 +12,8 @@
 #define TDSTRIP_MESHCLIP_H
 
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 typedef struct {
   double volume;      /* m^3 */
@@ -68,6 +70,25 @@ void tds_meshclip_banded(const tds_meshclip_bands *b, const double *xyz, size_t 
                          const int *tri, const double *pre, size_t ntri,
                          const tds_meshclip_plane *pl, tds_meshclip_result *res);
 
+/* The first column from e (e <= end) where the two rings' flags are not
+ * both wet (wet = 1) or not both dry (wet = 0), or end: eight columns a
+ * step while they are (the flags are 0 or 1 bytes). */
+static inline size_t tds_meshclip_run_end(const unsigned char *w0, const unsigned char *w1,
+                                          size_t e, size_t end, int wet)
+{
+  const uint64_t ones = 0x0101010101010101u;
+  for (; e + 8 <= end; e += 8) {
+    uint64_t a, b;
+    memcpy(&a, w0 + e, 8);
+    memcpy(&b, w1 + e, 8);
+    if (wet ? (a & b) != ones : (a | b) != 0)
+      break;
+  }
+  while (e < end && (wet ? (w0[e] & w1[e]) : !(w0[e] | w1[e])))
+    e++;
+  return e;
+}
+
 /* The band scan of the ring layout, for any wetness (wf: 1 per wet vertex,
  * ring r's vertices r ng .. r ng + ng - 1): column k of band r is vertex k
  * of rings r and r + 1, quad k spans columns k and k + 1 (quad ng - 1
@@ -89,16 +110,12 @@ static inline void tds_meshclip_scan(const unsigned char *wf, size_t nring, size
       size_t k1 = k + 1 < ng ? k + 1 : 0;
       int a = w0[k] + w1[k], b1 = w0[k1] + w1[k1];
       if (a == 2 && b1 == 2) {
-        size_t e = k + 1; /* first column after k that is not wet */
-        while (e < ng && (w0[e] & w1[e]))
-          e++;
+        size_t e = tds_meshclip_run_end(w0, w1, k + 1, ng, 1); /* first column after k not wet */
         size_t end = e < ng || !(w0[0] & w1[0]) ? e - 1 : ng; /* quads k .. end-1 wet */
         wet(ctx, base + 2 * k, base + 2 * end);
         k = end;
       } else if (a == 0 && b1 == 0) {
-        size_t e = k + 1; /* first column after k that is not dry */
-        while (e < ng && !(w0[e] | w1[e]))
-          e++;
+        size_t e = tds_meshclip_run_end(w0, w1, k + 1, ng, 0); /* first column after k not dry */
         k = e < ng || (w0[0] | w1[0]) ? e - 1 : ng;
       } else { /* at the surface: triangle by triangle */
         cut(ctx, base + 2 * k);
@@ -122,15 +139,12 @@ static inline void tds_meshclip_scan_cols(const unsigned char *wf, size_t nring,
     while (k < q1) {
       int a = w0[k] + w1[k], b1 = w0[k + 1] + w1[k + 1];
       if (a == 2 && b1 == 2) {
-        size_t e = k + 1; /* columns k .. e wet: quads k .. e-1 */
-        while (e < q1 && (w0[e + 1] & w1[e + 1]))
-          e++;
+        /* columns k .. e wet: quads k .. e-1 */
+        size_t e = tds_meshclip_run_end(w0, w1, k + 2, q1 + 1, 1) - 1;
         wet(ctx, base + 2 * k, base + 2 * e);
         k = e;
       } else if (a == 0 && b1 == 0) {
-        size_t e = k + 1;
-        while (e < q1 && !(w0[e + 1] | w1[e + 1]))
-          e++;
+        size_t e = tds_meshclip_run_end(w0, w1, k + 2, q1 + 1, 0) - 1;
         k = e;
       } else {
         cut(ctx, base + 2 * k);
