@@ -5,6 +5,7 @@
 
 #include <float.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -60,6 +61,7 @@ struct tds_wetted_ws {
   double *rlo, *rhi;    /* per attitude: N'.x' range of each ring */
   double *pmin, *smax;  /* prefix min of rlo, suffix max of rhi */
   unsigned *rstamp;     /* D of ring r valid when rstamp[r] == astamp */
+  double *rx, *ry, *rz; /* the ring vertices' coordinates, one array each (ensure_ring_D) */
   unsigned *rplus;      /* classify: ring r's vertices on the + side */
   double dcap[2];       /* N'.x' of the fore and aft cap centroids */
   int mirror;           /* ring vertex (r, ng-1-k) is the mirror image (y -> -y) of (r, k),
@@ -424,6 +426,15 @@ int tds_wetted_ws_create(const tds_wetted_geom *g, tds_wetted_ws **out, tds_erro
         }
     }
     w->bands = 1;
+    w->rx = malloc(nr * ngv * sizeof *w->rx);
+    w->ry = malloc(nr * ngv * sizeof *w->ry);
+    w->rz = malloc(nr * ngv * sizeof *w->rz);
+    if (!w->rx || !w->ry || !w->rz) {
+      rc = tds_error_set(err, TDS_ENOMEM, "wetted: out of memory");
+      goto fail;
+    }
+    for (size_t v = 0; v < nr * ngv; v++)
+      w->rx[v] = m->xyz[3 * v], w->ry[v] = m->xyz[3 * v + 1], w->rz[v] = m->xyz[3 * v + 2];
     /* Port-starboard mirror symmetry of the rings, exactly (the hull room
      * builds the port half as the starboard one's image), and of the
      * quads' diagonals: quad k's mirror is quad ng-2-k, its diagonal the
@@ -536,6 +547,9 @@ void tds_wetted_ws_free(tds_wetted_ws *w)
   free(w->smax);
   free(w->rstamp);
   free(w->rplus);
+  free(w->rx);
+  free(w->ry);
+  free(w->rz);
   free(w->lp);
   free(w->lf);
   free(w->lt);
@@ -628,9 +642,11 @@ static void ensure_ring_D(tds_wetted_ws *w, size_t r)
   if (w->rstamp[r] == w->astamp)
     return;
   w->rstamp[r] = w->astamp;
-  const double *N = w->N, *x = w->xyz;
-  for (size_t v = r * w->ng; v < (r + 1) * w->ng; v++)
-    w->D[v] = N[0] * x[3 * v] + N[1] * x[3 * v + 1] + N[2] * x[3 * v + 2];
+  const double n0 = w->N[0], n1 = w->N[1], n2 = w->N[2];
+  const double *restrict X = w->rx, *restrict Y = w->ry, *restrict Z = w->rz;
+  double *restrict D = w->D;
+  for (size_t v = r * w->ng; v < (r + 1) * w->ng; v++) /* (the same sums, in vector lanes) */
+    D[v] = n0 * X[v] + n1 * Y[v] + n2 * Z[v];
 }
 
 /* N'.x' of group g's vertices, once per attitude: a ring band's are its
@@ -913,7 +929,7 @@ static size_t quad_column(const tds_wetted_ws *w, double c, size_t q, size_t e, 
  * sphere) their common boundary is one loop.  Columns 0 .. kn-1 are
  * checked (kn = ng, or ng/2 when the other half is their mirror image). */
 static int one_loop_layout(const tds_wetted_ws *w, double c, int tie, size_t gfirst, size_t glast,
-                           size_t nbox, size_t kn)
+                           size_t nbox, size_t kn, const unsigned *plus)
 {
   if (!w->bands || w->opts.walk_only || !(w->N[0] > 0) || gfirst == 0 || glast >= w->nring ||
       glast - gfirst + 1 != nbox)
@@ -928,10 +944,24 @@ static int one_loop_layout(const tds_wetted_ws *w, double c, int tie, size_t gfi
 #undef ALLPLUS
 #undef ALLMINUS
   const unsigned char *sd = w->side;
-  for (size_t r = ra; r < rb; r++)
-    for (size_t k = 0; k < kn; k++)
-      if (sd[r * ng + k] < sd[(r + 1) * ng + k])
+  for (size_t r = ra; r < rb; r++) {
+    /* (a ring pair whose first is wholly + or second wholly - passes;
+     * plus: the + counts of whole rings classified, or NULL) */
+    if (plus && (plus[r] == ng || plus[r + 1] == 0))
+      continue;
+    const unsigned char *s0 = sd + r * ng, *s1 = s0 + ng;
+    size_t k = 0;
+    for (; k + 8 <= kn; k += 8) { /* a - above a + (flags 0 or 1), eight at a time */
+      uint64_t a, b;
+      memcpy(&a, s0 + k, 8);
+      memcpy(&b, s1 + k, 8);
+      if (~a & b & 0x0101010101010101u)
         return 0;
+    }
+    for (; k < kn; k++)
+      if (s0[k] < s1[k])
+        return 0;
+  }
   return 1;
 }
 
@@ -941,7 +971,7 @@ static int one_loop_layout(const tds_wetted_ws *w, double c, int tie, size_t gfi
 static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_t glast, size_t nbox,
                        int *shortcut)
 {
-  if (!one_loop_layout(w, c, tie, gfirst, glast, nbox, w->ng))
+  if (!one_loop_layout(w, c, tie, gfirst, glast, nbox, w->ng, w->rplus)) /* after classify */
     return 0;
   const unsigned char *sd = w->side;
   size_t ra = gfirst - 1, rb = glast, ng = w->ng;
@@ -1003,11 +1033,18 @@ static size_t classify(tds_wetted_ws *w, double c, int tie, size_t *gfirst, size
           unsigned np = 0;
           const double *D = w->D + r * ng;
           unsigned char *sd = w->side + r * ng;
-          for (size_t k = 0; k < ng; k++) {
-            unsigned char t = D[k] > hi || (tie && D[k] >= lo);
-            sd[k] = t;
-            np += t;
-          }
+          if (tie) /* d > hi || d >= lo is d >= lo */
+            for (size_t k = 0; k < ng; k++) {
+              unsigned char t = D[k] >= lo;
+              sd[k] = t;
+              np += t;
+            }
+          else
+            for (size_t k = 0; k < ng; k++) {
+              unsigned char t = D[k] > hi;
+              sd[k] = t;
+              np += t;
+            }
           w->rplus[r] = np;
         }
         const unsigned np = w->rplus[g - 1] + w->rplus[g];
@@ -1576,7 +1613,7 @@ static int mirror_arc(tds_wetted_ws *w, double c, int tie, double zs)
         w->side[v] = d > hi || (tie && d >= lo);
       }
   }
-  if (!one_loop_layout(w, c, tie, gfirst, glast, nbox, nw))
+  if (!one_loop_layout(w, c, tie, gfirst, glast, nbox, nw, NULL))
     return 0;
   const unsigned char *sd = w->side;
   size_t need = nw * (2 * (rb - ra) + 3) + 4;
