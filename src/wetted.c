@@ -1469,6 +1469,14 @@ static size_t clean(tds_pt *p, size_t n, double tol, int closed)
           p[m++] = q;
           continue;
         }
+        /* in line, and neither a duplicate nor a spike (the general steps'
+         * first two tests fail on these same values): their third step,
+         * with p[m-1] already found in line */
+        m--;
+        while (m >= 2 && inline_point(p[m - 2], p[m - 1], q, tol))
+          m--;
+        p[m++] = q;
+        continue;
       }
     }
     if (m >= 1 && dist2(q, p[m - 1]) <= t2) {
