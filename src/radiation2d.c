@@ -670,10 +670,11 @@ static void build(tds_rad2d_ws *w, const tds_mapping *m, int hf, double k, size_
          * even/odd tables (m even: m-1 odd, m+j of j's opposite parity) */
         double tr[TDS_RAD2D_NMP_MAX], ti[TDS_RAD2D_NMP_MAX];
         const size_t mb = 2 + (size_t)pp;
-        for (size_t i = 0; i < n_mp; i++) {
-          const size_t n1 = mb + 2 * i - 1; /* m - 1 */
-          tr[i] = -(n1 % 2 ? orr[n1 / 2] : er[n1 / 2]);
-          ti[i] = -(n1 % 2 ? oi[n1 / 2] : ei[n1 / 2]);
+        { /* -q_{m-1}: m - 1 = mb - 1 + 2i, one parity, contiguous */
+          const size_t n1 = mb - 1;
+          const double *sr = (n1 % 2 ? orr : er) + n1 / 2, *si = (n1 % 2 ? oi : ei) + n1 / 2;
+          for (size_t i = 0; i < n_mp; i++)
+            tr[i] = -sr[i], ti[i] = -si[i];
         }
         if (n_mp == 12) /* the default: accumulators in registers */
           table12(m->c, nc, mb, er, ei, orr, oi, tr, ti);
