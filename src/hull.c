@@ -961,9 +961,9 @@ int tds_hull_parse(const char *text, size_t len, const char *name, const tds_hul
   double V = dist ? volume_at(h, L->draught, dist) : 0;
   free(dist);
   if (!(V > 0)) {
+    const double T = L->draught; /* (L is h's: read before h goes) */
     tds_hull_free(h);
-    st = tds_error_set(err, TDS_EINVAL, "%s: the hull displaces nothing at draught %g m", name,
-                       L->draught);
+    st = tds_error_set(err, TDS_EINVAL, "%s: the hull displaces nothing at draught %g m", name, T);
     goto fail;
   }
   if (!isfinite(L->displacement))

@@ -317,6 +317,10 @@ static void test_errors(void)
       {"hull-err-270", "0,0\n", "t.hull:1: expected 3 numbers (x, y, z), got 2"},
       {"hull-err-280", "tdstrip-hull 1\nend\n", "t.hull:2: 'end' without a block"},
       {"hull-err-290", "H station -5\n 0 0\n 1 2\nend\n", "only one station"},
+      /* no breadth anywhere: nothing displaced (the message reads the draught, which must
+       * outlive the half-built hull it came from: the sanitizer build checks) */
+      {"hull-err-295", "H station -5\n 0 0\n 0 2\nend\nstation 5\n 0 0\n 0 2\nend\n",
+       "displaces nothing at draught"},
   };
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
     char text[2048];
