@@ -278,7 +278,7 @@ static void quad_diag(const int *tri, size_t r, size_t ng, size_t k, int d[2])
     d[0] = d[1] = -1;
 }
 
-static int mesh_mirrored(const double *xyz, const int *tri, size_t nring, size_t ng)
+int tds_meshclip_mirrored(const double *xyz, const int *tri, size_t nring, size_t ng)
 {
   if (ng % 2)
     return 0;
@@ -330,7 +330,7 @@ tds_meshclip_bands *tds_meshclip_bands_new(const double *xyz, size_t nvert, cons
   if (!b)
     return NULL;
   b->nring = nring, b->ng = ng, b->nband_tri = nbt;
-  b->mirror = nvert >= nring * ng + 2 && mesh_mirrored(xyz, tri, nring, ng);
+  b->mirror = nvert >= nring * ng + 2 && tds_meshclip_mirrored(xyz, tri, nring, ng);
   b->cum = malloc(nbt * NB * sizeof *b->cum);
   b->cone_ok = calloc(2 * nring, 1);
   b->cone = calloc(10 * nring, sizeof *b->cone);

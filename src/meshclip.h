@@ -57,6 +57,13 @@ typedef struct tds_meshclip_bands tds_meshclip_bands;
 tds_meshclip_bands *tds_meshclip_bands_new(const double *xyz, size_t nvert, const int *tri,
                                            const double *pre, size_t ntri, size_t nring, size_t ng);
 void tds_meshclip_bands_free(tds_meshclip_bands *b);
+/* 1 if the ring layout above (nring rings of ng vertices, quad k of band r
+ * = triangles 2 (r ng + k), + 1) is its own mirror image in y exactly:
+ * ring vertex (r, ng-1-k) is (r, k) with y -> -y, and quad ng-2-k's
+ * diagonal is quad k's mirrored (the keel quad ng/2-1 and the deck quad
+ * ng-1 are their own images).  Shared by the band sums and the wetted
+ * sections' mirror routes. */
+int tds_meshclip_mirrored(const double *xyz, const int *tri, size_t nring, size_t ng);
 /* Ring halves (k < ng/2 and k >= ng/2) whose edges' directions lie in a
  * cone under half a turn (checked once) have, for planes whose normal's
  * (y, z) part lies strictly on one side of that cone, a depth strictly

@@ -11,6 +11,7 @@
 
 #include "attitude.h"
 #include "hydrostatics.h"
+#include "meshclip.h"
 
 enum { SEG_DECK = 1, SEG_CAP = 2 }; /* what a contour segment lies on */
 
@@ -435,20 +436,10 @@ int tds_wetted_ws_create(const tds_wetted_geom *g, tds_wetted_ws **out, tds_erro
     }
     for (size_t v = 0; v < nr * ngv; v++)
       w->rx[v] = m->xyz[3 * v], w->ry[v] = m->xyz[3 * v + 1], w->rz[v] = m->xyz[3 * v + 2];
-    /* Port-starboard mirror symmetry of the rings, exactly (the hull room
-     * builds the port half as the starboard one's image), and of the
-     * quads' diagonals: quad k's mirror is quad ng-2-k, its diagonal the
-     * other way (the keel quad nw-1 and the deck quad ng-1 are their own
-     * mirror images: planar trapezoids, whichever the diagonal). */
-    int mir = ngv % 2 == 0;
-    for (size_t v = 0; mir && v < nr * ngv; v++) {
-      size_t r = v / ngv, k = v % ngv, u = r * ngv + (ngv - 1 - k);
-      const double *a = &m->xyz[3 * v], *b = &m->xyz[3 * u];
-      mir = a[0] == b[0] && a[1] == -b[1] && a[2] == b[2];
-    }
-    for (size_t k = 0; mir && k + 1 < ngv / 2; k++)
-      mir = dg[ngv - 2 - k] == 1 - dg[k];
-    w->mirror = mir;
+    /* Port-starboard mirror symmetry of the rings and the quads' diagonals,
+     * exactly (the hull room builds the port half as the starboard one's
+     * image) */
+    w->mirror = tds_meshclip_mirrored(m->xyz, m->tri, nr, ngv);
   }
 
   double xlo = INFINITY, xhi = -INFINITY, ext = 0;
