@@ -32,7 +32,7 @@ struct tds_rad2d_ws {
   double complex *phi01;         /* 2 * n_an: Φ0, Φ1 per point */
   double *phim;                  /* n_an * 2 n_mp: Re W_m */
   double *aug;                   /* n_an * (2 n_mp + 1 + NRHS): [Im W_m, 1 | rhs] weighted */
-  double *work;                  /* 2 n_mp + 1 + NRHS */
+  double *av, *tv;               /* n_an each: Householder scratch */
   double *sym;                   /* n_an/2 * (n_mp + 7): one parity block */
   double *mc;                    /* n_an * 4 * 2 n_mp: multipole pieces of the last map */
   int mc_valid;                  /* bit 1: even m built, bit 2: odd m (0: none) */
@@ -143,7 +143,8 @@ tds_rad2d_ws *tds_rad2d_ws_new(size_t n_mp, size_t n_an)
   w->phi01 = malloc(2 * n_an * sizeof *w->phi01);
   w->phim = malloc(n_an * nm * sizeof *w->phim);
   w->aug = malloc(n_an * (nc + NRHS) * sizeof *w->aug);
-  w->work = malloc((nc + NRHS) * sizeof *w->work);
+  w->av = malloc(n_an * sizeof *w->av);
+  w->tv = malloc(n_an * sizeof *w->tv);
   w->sym = malloc((n_an / 2 + 1) * (n_mp + 7) * sizeof *w->sym);
   w->mc = malloc(n_an * 4 * nm * sizeof *w->mc);
   w->ne = malloc(2 * ne_block_size(n_an / 2, n_mp + 1) * sizeof *w->ne);
@@ -164,7 +165,7 @@ tds_rad2d_ws *tds_rad2d_ws_new(size_t n_mp, size_t n_an)
   w->fdy = malloc(n_an * sizeof *w->fdy);
   w->fdz = malloc(n_an * sizeof *w->fdz);
   if (!w->theta || !w->wq || !w->sw || !w->sth || !w->cth || !w->y || !w->z || !w->dy || !w->dz || !w->phi ||
-      !w->phi01 || !w->phim || !w->aug || !w->work || !w->sym || !w->mc || !w->ne || !w->e0 || !w->e1 || !w->za || !w->zb ||
+      !w->phi01 || !w->phim || !w->aug || !w->av || !w->tv || !w->sym || !w->mc || !w->ne || !w->e0 || !w->e1 || !w->za || !w->zb ||
       !w->pr || !w->pi || !w->qer || !w->qei || !w->qor || !w->qoi || !w->inv || !w->fy || !w->fz || !w->fdy || !w->fdz) {
     tds_rad2d_ws_free(w);
     return NULL;
@@ -215,7 +216,8 @@ void tds_rad2d_ws_free(tds_rad2d_ws *w)
   free(w->phi01);
   free(w->phim);
   free(w->aug);
-  free(w->work);
+  free(w->av);
+  free(w->tv);
   free(w->sym);
   free(w->mc);
   free(w->ne);
@@ -479,14 +481,88 @@ static inline void axpy(size_t n, double a, const double *restrict x, double *re
     y[i] += a * x[i];
 }
 
+/* Two doubles in one vector register (SSE2 on x86-64, NEON on arm64;
+ * GCC/Clang vector extension); loads and stores by memcpy, so any
+ * alignment is fine. */
+typedef double v2d __attribute__((vector_size(16)));
+static inline v2d ld2(const double *p)
+{
+  v2d v;
+  memcpy(&v, p, sizeof v);
+  return v;
+}
+static inline void st2(double *p, v2d v) { memcpy(p, &v, sizeof v); }
+
+/* Householder pass over rows j..n-1 of the row-major A (ld even), v in
+ * column j: w = vᵀA (rows added two at a time, as w += a_i x_i +
+ * a_{i+1} x_{i+1}), then A -= τ v w, on the columns from j + 1 (from j
+ * when j + 1 is odd, so that the columns go in pairs: column j is v, not
+ * needed after, and its values are taken first into av and tv = -τ v).
+ * Columns are taken eight at a time, w's eight in registers for the whole
+ * run down the rows (the rows are short: this keeps w out of memory and
+ * the loop set-ups few).  Every live element gets the same operations in
+ * the same order as a plain row-by-row loop. */
+static void reflect_cols(size_t n, size_t j, size_t ld, double *A, double tau, double *av,
+                         double *tv)
+{
+  for (size_t i = j; i < n; i++)
+    av[i] = A[i * ld + j], tv[i] = -tau * av[i];
+  size_t k = (j + 1) & ~(size_t)1;
+  for (; k + 8 <= ld; k += 8) {
+    v2d s0 = {0, 0}, s1 = s0, s2 = s0, s3 = s0;
+    size_t i = j;
+    for (; i + 1 < n; i += 2) {
+      const double *x0 = A + i * ld + k, *x1 = x0 + ld;
+      const v2d a0 = {av[i], av[i]}, a1 = {av[i + 1], av[i + 1]};
+      s0 += a0 * ld2(x0) + a1 * ld2(x1);
+      s1 += a0 * ld2(x0 + 2) + a1 * ld2(x1 + 2);
+      s2 += a0 * ld2(x0 + 4) + a1 * ld2(x1 + 4);
+      s3 += a0 * ld2(x0 + 6) + a1 * ld2(x1 + 6);
+    }
+    if (i < n) {
+      const double *x0 = A + i * ld + k;
+      const v2d a0 = {av[i], av[i]};
+      s0 += a0 * ld2(x0);
+      s1 += a0 * ld2(x0 + 2);
+      s2 += a0 * ld2(x0 + 4);
+      s3 += a0 * ld2(x0 + 6);
+    }
+    for (i = j; i < n; i++) {
+      double *y = A + i * ld + k;
+      const v2d t = {tv[i], tv[i]};
+      st2(y, ld2(y) + t * s0);
+      st2(y + 2, ld2(y + 2) + t * s1);
+      st2(y + 4, ld2(y + 4) + t * s2);
+      st2(y + 6, ld2(y + 6) + t * s3);
+    }
+  }
+  for (; k < ld; k += 2) {
+    v2d s0 = {0, 0};
+    size_t i = j;
+    for (; i + 1 < n; i += 2) {
+      const v2d a0 = {av[i], av[i]}, a1 = {av[i + 1], av[i + 1]};
+      s0 += a0 * ld2(A + i * ld + k) + a1 * ld2(A + (i + 1) * ld + k);
+    }
+    if (i < n) {
+      const v2d a0 = {av[i], av[i]};
+      s0 += a0 * ld2(A + i * ld + k);
+    }
+    for (i = j; i < n; i++) {
+      double *y = A + i * ld + k;
+      const v2d t = {tv[i], tv[i]};
+      st2(y, ld2(y) + t * s0);
+    }
+  }
+}
+
 /* Householder QR of the first ncol columns of the row-major n x ld matrix
  * A (n >= ncol), applied to all its ld columns; then back substitution of
  * R x = (Q^T b)[0..ncol-1] for the columns ncol..ld-1, x left in rows
  * 0..ncol-1 of those columns.  Rows ncol..n-1 of them then hold the part
  * of Q^T b orthogonal to the range: their inner products are those of the
- * least-squares residuals.  work: ld doubles.  Row-major loops (the inner
- * loop runs along a row), no allocation.  TDS_ESING on a zero pivot. */
-static int householder_lstsq(size_t n, size_t ncol, size_t ld, double *A, double *work,
+ * least-squares residuals.  ld even; av, tv: n doubles of scratch.
+ * Row-major loops (the inner loop runs along a row), no allocation.  TDS_ESING on a zero pivot. */
+static int householder_lstsq(size_t n, size_t ncol, size_t ld, double *A, double *av, double *tv,
                              tds_error *err)
 {
   double anorm = 0;
@@ -509,42 +585,31 @@ static int householder_lstsq(size_t n, size_t ncol, size_t ld, double *A, double
     /* v = x - alpha e1 stored in column j (rows j..n-1); tau = 1/(alpha (alpha - x_j)) */
     double v0 = ajj - alpha, tau = -1.0 / (alpha * v0);
     A[j * ld + j] = v0;
-    size_t c0 = j + 1;
-    for (size_t k = c0; k < ld; k++)
-      work[k] = 0;
-    /* w = vᵀA and A -= τ v w, two rows a pass (the rows are short: fewer
-     * loop set-ups, and w loaded once for both) */
-    const size_t len = ld - c0;
-    double *restrict wk = work + c0;
-    size_t i = j;
-    for (; i + 1 < n; i += 2) {
-      const double a0 = A[i * ld + j], a1 = A[(i + 1) * ld + j];
-      const double *restrict x0 = A + i * ld + c0, *restrict x1 = A + (i + 1) * ld + c0;
-      for (size_t k = 0; k < len; k++)
-        wk[k] += a0 * x0[k] + a1 * x1[k];
-    }
-    if (i < n)
-      axpy(len, A[i * ld + j], A + i * ld + c0, wk);
-    for (i = j; i + 1 < n; i += 2) {
-      const double t0 = -tau * A[i * ld + j], t1 = -tau * A[(i + 1) * ld + j];
-      double *restrict y0 = A + i * ld + c0, *restrict y1 = A + (i + 1) * ld + c0;
-      for (size_t k = 0; k < len; k++) {
-        const double wv = wk[k];
-        y0[k] += t0 * wv;
-        y1[k] += t1 * wv;
-      }
-    }
-    if (i < n)
-      axpy(len, -tau * A[i * ld + j], wk, A + i * ld + c0);
+    reflect_cols(n, j, ld, A, tau, av, tv);
     A[j * ld + j] = alpha; /* R_jj (the rest of column j below is v, not needed) */
   }
-  for (size_t c = ncol; c < ld; c++)
-    for (size_t j = ncol; j-- > 0;) {
-      double t = A[j * ld + c];
-      for (size_t k = j + 1; k < ncol; k++)
-        t -= A[j * ld + k] * A[k * ld + c];
-      A[j * ld + c] = t / A[j * ld + j];
+  /* R x = b for all right-hand sides at once: row j's unknowns from the
+   * rows below, the sums in k order as per column */
+  for (size_t j = ncol; j-- > 0;) {
+    double *xj = A + j * ld;
+    const double r = xj[j];
+    size_t c = ncol;
+    for (; c + 2 <= ld; c += 2) {
+      v2d t = ld2(xj + c);
+      for (size_t k = j + 1; k < ncol; k++) {
+        const v2d rk = {xj[k], xj[k]};
+        t -= rk * ld2(A + k * ld + c);
+      }
+      const v2d rr = {r, r};
+      st2(xj + c, t / rr);
     }
+    for (; c < ld; c++) {
+      double t = xj[c];
+      for (size_t k = j + 1; k < ncol; k++)
+        t -= xj[k] * A[k * ld + c];
+      xj[c] = t / r;
+    }
+  }
   return TDS_OK;
 }
 
@@ -825,7 +890,8 @@ static int solve_block(tds_rad2d_ws *w, size_t n_mp, int par, int with_const, in
                        double complex (*pm)[TDS_RAD2D_MAXCOL], double *res2, tds_error *err)
 {
   const size_t n = w->n_an, h = n / 2, nm = 2 * n_mp, ncol = nm + 1, ldg = ncol + NRHS;
-  const size_t nb = n_mp + (with_const ? 1 : 0), ld = nb + 2 + (size_t)nt;
+  const size_t nb = n_mp + (with_const ? 1 : 0), nl = nb + 2 + (size_t)nt;
+  const size_t ld = (nl + 1) & ~(size_t)1; /* even, for householder_lstsq: a zero column */
   double *S = w->sym;
   for (size_t i = 0; i < h; i++) {
     const double *g = w->aug + (h + i) * ldg;
@@ -839,8 +905,10 @@ static int solve_block(tds_rad2d_ws *w, size_t n_mp, int par, int with_const, in
     row[col++] = g[ncol + c + 1];
     for (int r = 0; r < nt; r++)
       row[col++] = g[ncol + (size_t)t[r]];
+    if (col < ld)
+      row[col] = 0;
   }
-  int st = householder_lstsq(h, nb, ld, S, w->work, err);
+  int st = householder_lstsq(h, nb, ld, S, w->av, w->tv, err);
   if (st)
     return st;
   double complex P = 0;
@@ -1205,7 +1273,7 @@ int tds_rad2d_solve(tds_rad2d_ws *w, const tds_mapping *m, double omega,
     if ((st = solve_zgels(w, ncol, P0, P1, pm, res2, err)))
       return st;
   } else {
-    if ((st = householder_lstsq(n, ncol, ld, w->aug, w->work, err)))
+    if ((st = householder_lstsq(n, ncol, ld, w->aug, w->av, w->tv, err)))
       return st;
     if (!hf) {
       if ((st = gram_schmidt(w, w->aug, ld, ncol, ncol, P0, P1, res2, err)))
