@@ -32,6 +32,9 @@ ALL_LDFLAGS = $(EXTRA_CFLAGS) $(LDFLAGS)
 ENGINE_SRC = $(filter-out src/lua_%.c src/repl.c src/main.c,$(wildcard src/*.c))
 SHELL_SRC  = $(wildcard src/lua_*.c src/repl.c src/main.c)
 ENGINE_OBJ = $(ENGINE_SRC:src/%.c=$(BUILD)/obj/%.o)
+VARIANT_SRC = src/radiation2d.c
+VARIANT_OBJ = $(VARIANT_SRC:src/%.c=$(BUILD)/obj/%_avx2.o)
+AVX2_FLAGS  = $(if $(findstring x86_64,$(shell $(CC) -dumpmachine 2>/dev/null)),-mavx2 -mno-fma)
 SHELL_OBJ  = $(SHELL_SRC:src/%.c=$(BUILD)/obj/%.o)
 CTESTS     = $(patsubst tests/%.c,$(BUILD)/tests/%,$(wildcard tests/test_*.c))
 CBENCH     = $(patsubst tests/%.c,$(BUILD)/tests/%,$(wildcard tests/bench_*.c))
@@ -49,7 +52,13 @@ $(BUILD)/obj/%.o: src/%.c $(wildcard src/*.h)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -c -o $@ $<
 
-$(LIB): $(ENGINE_OBJ)
+# Hot files compiled a second time, their entry points for AVX2 without
+# FMA (same results bit for bit, chosen at run time: src/cpu.h).
+$(BUILD)/obj/%_avx2.o: src/%.c $(wildcard src/*.h)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -DTDS_VARIANT_AVX2 $(AVX2_FLAGS) -c -o $@ $<
+
+$(LIB): $(ENGINE_OBJ) $(VARIANT_OBJ)
 	@rm -f $@
 	$(AR) rcs $@ $^
 

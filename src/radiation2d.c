@@ -17,6 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cpu.h"
 #include "linalg.h"
 
 #define EULER_GAMMA 0.57721566490153286061
@@ -60,6 +61,11 @@ struct tds_rad2d_ws {
   double *fy, *fz, *fdy, *fdz;   /* scratch contour for tds_rad2d_froude_krylov */
 };
 
+/* Doubles of one parity block's normal-equation store (solve_block_ne):
+ * A0, A1 (h x nb), G0, G1, G2 (nb x nb), T0, T1 (nb x 2), TT (2 x 2). */
+static size_t ne_block_size(size_t h, size_t nb) { return 2 * h * nb + 3 * nb * nb + 4 * nb + 4; }
+
+#ifndef TDS_VARIANT_AVX2 /* set-up and the light entry points: the baseline object only */
 void tds_rad2d_params_default(tds_rad2d_params *p)
 {
   p->n_mp = 0;
@@ -110,9 +116,6 @@ static void gauss_legendre(size_t n, double *x, double *w)
     x[n / 2] = 0; /* exact middle node */
 }
 
-/* Doubles of one parity block's normal-equation store (solve_block_ne):
- * A0, A1 (h x nb), G0, G1, G2 (nb x nb), T0, T1 (nb x 2), TT (2 x 2). */
-static size_t ne_block_size(size_t h, size_t nb) { return 2 * h * nb + 3 * nb * nb + 4 * nb + 4; }
 
 tds_rad2d_ws *tds_rad2d_ws_new(size_t n_mp, size_t n_an)
 {
@@ -242,6 +245,13 @@ void tds_rad2d_ws_free(tds_rad2d_ws *w)
 size_t tds_rad2d_ws_nan(const tds_rad2d_ws *w) { return w->n_an; }
 void tds_rad2d_ws_sweep(tds_rad2d_ws *w, int on) { w->sweep_ne = on != 0; }
 size_t tds_rad2d_ws_nmp(const tds_rad2d_ws *w) { return w->n_mp; }
+#endif /* !TDS_VARIANT_AVX2 */
+
+/* tds_rad2d_solve's two variants (cpu.h): this file compiled twice */
+int tds_rad2d_solve_base(tds_rad2d_ws *w, const tds_mapping *m, double omega,
+                         const tds_rad2d_params *p, tds_rad2d_result *r, tds_error *err);
+int tds_rad2d_solve_avx2(tds_rad2d_ws *w, const tds_mapping *m, double omega,
+                         const tds_rad2d_params *p, tds_rad2d_result *r, tds_error *err);
 
 /* ---- e^u E1(u) ---- */
 
@@ -309,6 +319,7 @@ static double complex expint_upper_e(double complex u, double complex eu)
   return h;
 }
 
+#ifndef TDS_VARIANT_AVX2
 /* Im u >= 0: see expint_upper_e. */
 static double complex expint_upper(double complex u)
 {
@@ -322,6 +333,7 @@ double complex tds_rad2d_expint(double complex u)
     return conj(expint_upper(conj(u)));
   return expint_upper(creal(u) + I * fabs(cimag(u))); /* -0 -> +0 */
 }
+#endif /* !TDS_VARIANT_AVX2 */
 
 /* Source (W0r, W0i) and dipole a d/dζ (W1r, W1i) at ζ - y_s = yp + i z,
  * analytic pieces: Φ = Re Wr + i Re Wi, Ψ = Im Wr + i Im Wi (i = time). */
@@ -351,6 +363,7 @@ static void source_dipole(double k, double a, double yp, double z, int dipole,
   *w1i = I * TDS_PI * ka * E;
 }
 
+#ifndef TDS_VARIANT_AVX2
 void tds_rad2d_source(double k, double y, double z, double complex *phi0, double complex *psi0,
                       double complex *phi1, double complex *psi1)
 {
@@ -365,6 +378,7 @@ void tds_rad2d_source(double k, double y, double z, double complex *phi0, double
   if (psi1)
     *psi1 = cimag(w1r) + I * cimag(w1i);
 }
+#endif /* !TDS_VARIANT_AVX2 */
 
 /* ---- checks ---- */
 
@@ -1205,8 +1219,8 @@ static int solve_symmetric(tds_rad2d_ws *w, size_t n_mp, int hf, double ka, doub
   return TDS_OK;
 }
 
-int tds_rad2d_solve(tds_rad2d_ws *w, const tds_mapping *m, double omega,
-                    const tds_rad2d_params *p, tds_rad2d_result *r, tds_error *err)
+int TDS_VARIANT(tds_rad2d_solve)(tds_rad2d_ws *w, const tds_mapping *m, double omega,
+                                 const tds_rad2d_params *p, tds_rad2d_result *r, tds_error *err)
 {
   zero_result(r);
   int st;
@@ -1402,6 +1416,15 @@ forces:
   return TDS_OK;
 }
 
+#ifndef TDS_VARIANT_AVX2 /* set-up and the light entry points: the baseline object only */
+/* ---- the entry point: the variant this CPU runs (cpu.h) ---- */
+
+int tds_rad2d_solve(tds_rad2d_ws *w, const tds_mapping *m, double omega,
+                    const tds_rad2d_params *p, tds_rad2d_result *r, tds_error *err)
+{
+  return (tds_cpu_avx2() ? tds_rad2d_solve_avx2 : tds_rad2d_solve_base)(w, m, omega, p, r, err);
+}
+
 /* ---- exciting forces ---- */
 
 static void fk_sum(size_t n, const double *wq, const double *y, const double *z, const double *dy,
@@ -1473,3 +1496,4 @@ int tds_rad2d_froude_krylov(tds_rad2d_ws *w, const tds_mapping *m, const tds_rad
     fk[j] *= -p->rho * p->g;
   return TDS_OK;
 }
+#endif /* !TDS_VARIANT_AVX2 */

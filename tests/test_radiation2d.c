@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "cpu.h"
 #include "mapping.h"
 #include "radiation2d.h"
 
@@ -1030,6 +1031,62 @@ static void test_modes(tds_rad2d_ws *w)
   tds_rad2d_ws_sweep(w, 1);
 }
 
+/* The AVX2 variant of the solve (cpu.h) against the baseline one: the
+ * same sequence of solves (symmetric and asymmetric maps, finite and
+ * infinite frequency, repeated maps so that the cached pieces and the
+ * normal-equation sweep come in, two workspace sizes) on twin
+ * workspaces, every output compared bit for bit. */
+int tds_rad2d_solve_base(tds_rad2d_ws *w, const tds_mapping *m, double omega,
+                         const tds_rad2d_params *p, tds_rad2d_result *r, tds_error *err);
+int tds_rad2d_solve_avx2(tds_rad2d_ws *w, const tds_mapping *m, double omega,
+                         const tds_rad2d_params *p, tds_rad2d_result *r, tds_error *err);
+
+static void test_isa(void)
+{
+  tds_cpu_set_avx2(1);
+  if (!tds_cpu_avx2()) {
+    check_true("rad2d-isa-100", 1, "no AVX2 on this CPU: the baseline solve only");
+    return;
+  }
+  const tds_mapping maps[4] = {semicircle(2.5), lewis(4.0, 0.18, -0.06), heeled(), square(1.0)};
+  const double oms[5] = {0.4, 0.9, 1.6, 2.6, INFINITY};
+  size_t nsolve = 0, ndiff = 0;
+  for (int sz = 0; sz < 2; sz++) {
+    tds_rad2d_ws *wb = sz ? tds_rad2d_ws_new(16, 56) : tds_rad2d_ws_new(0, 0);
+    tds_rad2d_ws *wa = sz ? tds_rad2d_ws_new(16, 56) : tds_rad2d_ws_new(0, 0);
+    if (!wa || !wb) {
+      check_true("rad2d-isa-100", 0, "workspaces");
+      tds_rad2d_ws_free(wa), tds_rad2d_ws_free(wb);
+      return;
+    }
+    tds_rad2d_params p;
+    tds_rad2d_params_default(&p);
+    p.yc = 0.1, p.zc = -0.3;
+    for (int i = 0; i < 4; i++)
+      for (int j = 0; j < 5; j++) {
+        tds_rad2d_result rb, ra;
+        tds_error eb, ea;
+        int sb = tds_rad2d_solve_base(wb, &maps[i], oms[j], &p, &rb, &eb);
+        int sa = tds_rad2d_solve_avx2(wa, &maps[i], oms[j], &p, &ra, &ea);
+        nsolve++;
+        int same = sa == sb && memcmp(ra.A, rb.A, sizeof ra.A) == 0 &&
+                   memcmp(ra.B, rb.B, sizeof ra.B) == 0 &&
+                   memcmp(ra.farfield, rb.farfield, sizeof ra.farfield) == 0 &&
+                   memcmp(ra.resid, rb.resid, sizeof ra.resid) == 0 && ra.n == rb.n;
+        for (int k = 0; same && sa == TDS_OK && k < 3; k++)
+          same = memcmp(ra.phi[k], rb.phi[k], ra.n * sizeof *ra.phi[k]) == 0;
+        if (!same) {
+          ndiff++;
+          printf("# isa: map %d, omega %g, workspace %d: the variants differ\n", i, oms[j], sz);
+        }
+      }
+    tds_rad2d_ws_free(wa), tds_rad2d_ws_free(wb);
+  }
+  check_true("rad2d-isa-100", ndiff == 0 && nsolve == 40,
+             "AVX2 solve == baseline solve bit for bit (A, B, far field, resid, potentials): "
+             "%zu of %zu differ", ndiff, nsolve);
+}
+
 int main(void)
 {
   tds_rad2d_ws *w = tds_rad2d_ws_new(0, 0);
@@ -1050,6 +1107,7 @@ int main(void)
   test_lewis_vs_multi(w);
   test_errors(w);
   test_modes(w);
+  test_isa();
   tds_rad2d_ws_free(w);
   return check_summary();
 }
