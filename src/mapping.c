@@ -78,6 +78,25 @@
  * nothing (LAPACK is called column-major through tds_la_lstsq_cm with the
  * workspace's work array).
  */
+/* This file is also compiled as the AVX2 variant (cpu.h): there every
+ * global name takes the suffix _avx2, and the two mapping entry points of
+ * the baseline object call that object's ones when tds_cpu_avx2(). */
+#ifdef TDS_VARIANT_AVX2
+#define tds_map_area tds_map_area_avx2
+#define tds_map_conformal tds_map_conformal_avx2
+#define tds_map_eval tds_map_eval_avx2
+#define tds_map_lewis tds_map_lewis_avx2
+#define tds_map_lewis_limits tds_map_lewis_limits_avx2
+#define tds_map_lewis_pts tds_map_lewis_pts_avx2
+#define tds_map_multi tds_map_multi_avx2
+#define tds_map_multi_warm tds_map_multi_warm_avx2
+#define tds_map_opts_default tds_map_opts_default_avx2
+#define tds_map_warm_free tds_map_warm_free_avx2
+#define tds_map_warm_new tds_map_warm_new_avx2
+#define tds_map_ws_free tds_map_ws_free_avx2
+#define tds_map_ws_new tds_map_ws_new_avx2
+#define tds_map_ws_new_slots tds_map_ws_new_slots_avx2
+#endif
 #include "mapping.h"
 
 #include <complex.h>
@@ -87,6 +106,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cpu.h"
 #include "linalg.h"
 #include "section.h"
 
@@ -1729,16 +1749,26 @@ int tds_map_lewis_pts(const tds_pt *p, size_t n, tds_mapping *m, tds_error *err)
 static int map_multi(const tds_pt *p, size_t n, const tds_map_opts *opts, const tds_mapping *warm,
                      tds_map_warm *state, tds_map_ws *w, tds_mapping *m, tds_error *err);
 
+#ifndef TDS_VARIANT_AVX2
+int tds_map_multi_warm_avx2(const tds_pt *p, size_t n, const tds_map_opts *opts,
+                            const tds_mapping *warm, tds_map_warm *state, tds_map_ws *w,
+                            tds_mapping *m, tds_error *err);
+#endif
+
 int tds_map_multi(const tds_pt *p, size_t n, const tds_map_opts *opts, const tds_mapping *warm,
                   tds_map_ws *w, tds_mapping *m, tds_error *err)
 {
-  return map_multi(p, n, opts, warm, NULL, w, m, err);
+  return tds_map_multi_warm(p, n, opts, warm, NULL, w, m, err);
 }
 
 int tds_map_multi_warm(const tds_pt *p, size_t n, const tds_map_opts *opts,
                        const tds_mapping *warm, tds_map_warm *state, tds_map_ws *w,
                        tds_mapping *m, tds_error *err)
 {
+#ifndef TDS_VARIANT_AVX2
+  if (tds_cpu_avx2())
+    return tds_map_multi_warm_avx2(p, n, opts, warm, state, w, m, err);
+#endif
   return map_multi(p, n, opts, warm, state, w, m, err);
 }
 

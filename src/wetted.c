@@ -1,6 +1,20 @@
 /* wetted.c — equivalent sections: plane–mesh cuts (4.5)-(4.6), loops,
  * clipping at the calm water or the wave surface, clean contours, GZ.
  * Conventions and the treatment of every special case: wetted.h. */
+/* This file is also compiled as the AVX2 variant (cpu.h): there every
+ * global name takes the suffix _avx2, and tds_wetted_sections of the
+ * baseline object calls that object's one when tds_cpu_avx2(). */
+#ifdef TDS_VARIANT_AVX2
+#define tds_wetted_cut tds_wetted_cut_avx2
+#define tds_wetted_gz tds_wetted_gz_avx2
+#define tds_wetted_nsections tds_wetted_nsections_avx2
+#define tds_wetted_opts_default tds_wetted_opts_default_avx2
+#define tds_wetted_sections tds_wetted_sections_avx2
+#define tds_wetted_set_opts tds_wetted_set_opts_avx2
+#define tds_wetted_ws_create tds_wetted_ws_create_avx2
+#define tds_wetted_ws_free tds_wetted_ws_free_avx2
+#define tds_wetted_ws_new tds_wetted_ws_new_avx2
+#endif
 #include "wetted.h"
 
 #include <float.h>
@@ -10,6 +24,7 @@
 #include <string.h>
 
 #include "attitude.h"
+#include "cpu.h"
 #include "hydrostatics.h"
 #include "meshclip.h"
 
@@ -1881,10 +1896,20 @@ static int check_input(const double xi[6], const tds_wave *wave, double t, tds_e
   return TDS_OK;
 }
 
+#ifndef TDS_VARIANT_AVX2
+int tds_wetted_sections_avx2(tds_wetted_ws *w, const double xi[6], const tds_wave *wave, double t,
+                             const tds_section **sec, const tds_section **hydro,
+                             const tds_wetted_info **info, tds_error *err);
+#endif
+
 int tds_wetted_sections(tds_wetted_ws *w, const double xi[6], const tds_wave *wave, double t,
                         const tds_section **sec, const tds_section **hydro,
                         const tds_wetted_info **info, tds_error *err)
 {
+#ifndef TDS_VARIANT_AVX2
+  if (tds_cpu_avx2())
+    return tds_wetted_sections_avx2(w, xi, wave, t, sec, hydro, info, err);
+#endif
   int rc = check_input(xi, wave, t, err);
   if (rc != TDS_OK)
     return rc;
