@@ -10,6 +10,22 @@
  * columns with 7 right-hand sides, a 2-column complex Gram–Schmidt for the
  * source and dipole coefficients, and Gauss–Legendre sums for the forces.
  */
+/* This file is also compiled as the AVX2 variant (cpu.h): there every
+ * global name takes the suffix _avx2, and tds_rad2d_solve of the baseline
+ * object calls that object's one when tds_cpu_avx2(). */
+#ifdef TDS_VARIANT_AVX2
+#define tds_rad2d_excitation tds_rad2d_excitation_avx2
+#define tds_rad2d_expint tds_rad2d_expint_avx2
+#define tds_rad2d_froude_krylov tds_rad2d_froude_krylov_avx2
+#define tds_rad2d_params_default tds_rad2d_params_default_avx2
+#define tds_rad2d_solve tds_rad2d_solve_avx2
+#define tds_rad2d_source tds_rad2d_source_avx2
+#define tds_rad2d_ws_free tds_rad2d_ws_free_avx2
+#define tds_rad2d_ws_nan tds_rad2d_ws_nan_avx2
+#define tds_rad2d_ws_new tds_rad2d_ws_new_avx2
+#define tds_rad2d_ws_nmp tds_rad2d_ws_nmp_avx2
+#define tds_rad2d_ws_sweep tds_rad2d_ws_sweep_avx2
+#endif
 #include "radiation2d.h"
 
 #include <float.h>
@@ -65,7 +81,6 @@ struct tds_rad2d_ws {
  * A0, A1 (h x nb), G0, G1, G2 (nb x nb), T0, T1 (nb x 2), TT (2 x 2). */
 static size_t ne_block_size(size_t h, size_t nb) { return 2 * h * nb + 3 * nb * nb + 4 * nb + 4; }
 
-#ifndef TDS_VARIANT_AVX2 /* set-up and the light entry points: the baseline object only */
 void tds_rad2d_params_default(tds_rad2d_params *p)
 {
   p->n_mp = 0;
@@ -245,13 +260,6 @@ void tds_rad2d_ws_free(tds_rad2d_ws *w)
 size_t tds_rad2d_ws_nan(const tds_rad2d_ws *w) { return w->n_an; }
 void tds_rad2d_ws_sweep(tds_rad2d_ws *w, int on) { w->sweep_ne = on != 0; }
 size_t tds_rad2d_ws_nmp(const tds_rad2d_ws *w) { return w->n_mp; }
-#endif /* !TDS_VARIANT_AVX2 */
-
-/* tds_rad2d_solve's two variants (cpu.h): this file compiled twice */
-int tds_rad2d_solve_base(tds_rad2d_ws *w, const tds_mapping *m, double omega,
-                         const tds_rad2d_params *p, tds_rad2d_result *r, tds_error *err);
-int tds_rad2d_solve_avx2(tds_rad2d_ws *w, const tds_mapping *m, double omega,
-                         const tds_rad2d_params *p, tds_rad2d_result *r, tds_error *err);
 
 /* ---- e^u E1(u) ---- */
 
@@ -319,7 +327,6 @@ static double complex expint_upper_e(double complex u, double complex eu)
   return h;
 }
 
-#ifndef TDS_VARIANT_AVX2
 /* Im u >= 0: see expint_upper_e. */
 static double complex expint_upper(double complex u)
 {
@@ -333,7 +340,6 @@ double complex tds_rad2d_expint(double complex u)
     return conj(expint_upper(conj(u)));
   return expint_upper(creal(u) + I * fabs(cimag(u))); /* -0 -> +0 */
 }
-#endif /* !TDS_VARIANT_AVX2 */
 
 /* Source (W0r, W0i) and dipole a d/dζ (W1r, W1i) at ζ - y_s = yp + i z,
  * analytic pieces: Φ = Re Wr + i Re Wi, Ψ = Im Wr + i Im Wi (i = time). */
@@ -363,7 +369,6 @@ static void source_dipole(double k, double a, double yp, double z, int dipole,
   *w1i = I * TDS_PI * ka * E;
 }
 
-#ifndef TDS_VARIANT_AVX2
 void tds_rad2d_source(double k, double y, double z, double complex *phi0, double complex *psi0,
                       double complex *phi1, double complex *psi1)
 {
@@ -378,7 +383,6 @@ void tds_rad2d_source(double k, double y, double z, double complex *phi0, double
   if (psi1)
     *psi1 = cimag(w1r) + I * cimag(w1i);
 }
-#endif /* !TDS_VARIANT_AVX2 */
 
 /* ---- checks ---- */
 
@@ -1219,9 +1223,18 @@ static int solve_symmetric(tds_rad2d_ws *w, size_t n_mp, int hf, double ka, doub
   return TDS_OK;
 }
 
-int TDS_VARIANT(tds_rad2d_solve)(tds_rad2d_ws *w, const tds_mapping *m, double omega,
-                                 const tds_rad2d_params *p, tds_rad2d_result *r, tds_error *err)
+#ifndef TDS_VARIANT_AVX2
+int tds_rad2d_solve_avx2(tds_rad2d_ws *w, const tds_mapping *m, double omega,
+                         const tds_rad2d_params *p, tds_rad2d_result *r, tds_error *err);
+#endif
+
+int tds_rad2d_solve(tds_rad2d_ws *w, const tds_mapping *m, double omega,
+                    const tds_rad2d_params *p, tds_rad2d_result *r, tds_error *err)
 {
+#ifndef TDS_VARIANT_AVX2
+  if (tds_cpu_avx2())
+    return tds_rad2d_solve_avx2(w, m, omega, p, r, err);
+#endif
   zero_result(r);
   int st;
   if (!(omega > 0))
@@ -1416,15 +1429,6 @@ forces:
   return TDS_OK;
 }
 
-#ifndef TDS_VARIANT_AVX2 /* set-up and the light entry points: the baseline object only */
-/* ---- the entry point: the variant this CPU runs (cpu.h) ---- */
-
-int tds_rad2d_solve(tds_rad2d_ws *w, const tds_mapping *m, double omega,
-                    const tds_rad2d_params *p, tds_rad2d_result *r, tds_error *err)
-{
-  return (tds_cpu_avx2() ? tds_rad2d_solve_avx2 : tds_rad2d_solve_base)(w, m, omega, p, r, err);
-}
-
 /* ---- exciting forces ---- */
 
 static void fk_sum(size_t n, const double *wq, const double *y, const double *z, const double *dy,
@@ -1496,4 +1500,3 @@ int tds_rad2d_froude_krylov(tds_rad2d_ws *w, const tds_mapping *m, const tds_rad
     fk[j] *= -p->rho * p->g;
   return TDS_OK;
 }
-#endif /* !TDS_VARIANT_AVX2 */

@@ -1036,11 +1036,6 @@ static void test_modes(tds_rad2d_ws *w)
  * infinite frequency, repeated maps so that the cached pieces and the
  * normal-equation sweep come in, two workspace sizes) on twin
  * workspaces, every output compared bit for bit. */
-int tds_rad2d_solve_base(tds_rad2d_ws *w, const tds_mapping *m, double omega,
-                         const tds_rad2d_params *p, tds_rad2d_result *r, tds_error *err);
-int tds_rad2d_solve_avx2(tds_rad2d_ws *w, const tds_mapping *m, double omega,
-                         const tds_rad2d_params *p, tds_rad2d_result *r, tds_error *err);
-
 static void test_isa(void)
 {
   tds_cpu_set_avx2(1);
@@ -1066,8 +1061,10 @@ static void test_isa(void)
       for (int j = 0; j < 5; j++) {
         tds_rad2d_result rb, ra;
         tds_error eb, ea;
-        int sb = tds_rad2d_solve_base(wb, &maps[i], oms[j], &p, &rb, &eb);
-        int sa = tds_rad2d_solve_avx2(wa, &maps[i], oms[j], &p, &ra, &ea);
+        tds_cpu_set_avx2(0);
+        int sb = tds_rad2d_solve(wb, &maps[i], oms[j], &p, &rb, &eb);
+        tds_cpu_set_avx2(1);
+        int sa = tds_rad2d_solve(wa, &maps[i], oms[j], &p, &ra, &ea);
         nsolve++;
         int same = sa == sb && memcmp(ra.A, rb.A, sizeof ra.A) == 0 &&
                    memcmp(ra.B, rb.B, sizeof ra.B) == 0 &&
