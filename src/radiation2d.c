@@ -510,6 +510,18 @@ static inline v2d ld2(const double *p)
   return v;
 }
 static inline void st2(double *p, v2d v) { memcpy(p, &v, sizeof v); }
+#ifdef __AVX__
+/* Four doubles in one AVX register (the AVX2 build; the baseline build
+ * keeps to v2d: GCC's split of wider vectors into SSE2 is slow). */
+typedef double v4d __attribute__((vector_size(32)));
+static inline v4d ld4(const double *p)
+{
+  v4d v;
+  memcpy(&v, p, sizeof v);
+  return v;
+}
+static inline void st4(double *p, v4d v) { memcpy(p, &v, sizeof v); }
+#endif
 
 /* Householder pass over rows j..n-1 of the row-major A (ld even), v in
  * column j: w = vᵀA (rows added two at a time, as w += a_i x_i +
@@ -526,6 +538,50 @@ static void reflect_cols(size_t n, size_t j, size_t ld, double *A, double tau, d
   for (size_t i = j; i < n; i++)
     av[i] = A[i * ld + j], tv[i] = -tau * av[i];
   size_t k = (j + 1) & ~(size_t)1;
+#ifdef __AVX__
+  for (; k + 8 <= ld; k += 8) {
+    v4d s0 = {0, 0, 0, 0}, s1 = s0;
+    size_t i = j;
+    for (; i + 1 < n; i += 2) {
+      const double *x0 = A + i * ld + k, *x1 = x0 + ld;
+      const v4d a0 = {av[i], av[i], av[i], av[i]};
+      const v4d a1 = {av[i + 1], av[i + 1], av[i + 1], av[i + 1]};
+      s0 += a0 * ld4(x0) + a1 * ld4(x1);
+      s1 += a0 * ld4(x0 + 4) + a1 * ld4(x1 + 4);
+    }
+    if (i < n) {
+      const double *x0 = A + i * ld + k;
+      const v4d a0 = {av[i], av[i], av[i], av[i]};
+      s0 += a0 * ld4(x0);
+      s1 += a0 * ld4(x0 + 4);
+    }
+    for (i = j; i < n; i++) {
+      double *y = A + i * ld + k;
+      const v4d t = {tv[i], tv[i], tv[i], tv[i]};
+      st4(y, ld4(y) + t * s0);
+      st4(y + 4, ld4(y + 4) + t * s1);
+    }
+  }
+  if (k + 4 <= ld) {
+    v4d s0 = {0, 0, 0, 0};
+    size_t i = j;
+    for (; i + 1 < n; i += 2) {
+      const v4d a0 = {av[i], av[i], av[i], av[i]};
+      const v4d a1 = {av[i + 1], av[i + 1], av[i + 1], av[i + 1]};
+      s0 += a0 * ld4(A + i * ld + k) + a1 * ld4(A + (i + 1) * ld + k);
+    }
+    if (i < n) {
+      const v4d a0 = {av[i], av[i], av[i], av[i]};
+      s0 += a0 * ld4(A + i * ld + k);
+    }
+    for (i = j; i < n; i++) {
+      double *y = A + i * ld + k;
+      const v4d t = {tv[i], tv[i], tv[i], tv[i]};
+      st4(y, ld4(y) + t * s0);
+    }
+    k += 4;
+  }
+#else
   for (; k + 8 <= ld; k += 8) {
     v2d s0 = {0, 0}, s1 = s0, s2 = s0, s3 = s0;
     size_t i = j;
@@ -554,6 +610,7 @@ static void reflect_cols(size_t n, size_t j, size_t ld, double *A, double tau, d
       st2(y + 6, ld2(y + 6) + t * s3);
     }
   }
+#endif
   for (; k < ld; k += 2) {
     v2d s0 = {0, 0};
     size_t i = j;
