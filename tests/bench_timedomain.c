@@ -39,66 +39,11 @@ static double cpu(void)
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-int main(void)
+/* The rooms along a run's own attitudes: see main. */
+static int rooms(tds_hull *h, tds_td_opts o, double w0, double we, double U, double g,
+                 const char *label)
 {
-  tds_hull *h;
   tds_error e;
-  if (tds_hull_load("hulls/series60.hull", NULL, &h, &e)) {
-    printf("bench_timedomain: %s\n", e.msg);
-    return 1;
-  }
-  const double L = 3.048, g = 9.81, U = 0.2 * sqrt(g * L), w0 = 4.0;
-  tds_td_opts o;
-  tds_td_opts_default(&o);
-  o.amplitude = L / 100, o.omega = w0, o.heading = TDS_PI, o.speed = U;
-  o.modes = (1u << 2) | (1u << 4);
-  double we = w0 + w0 * w0 / g * U, Te = 2 * TDS_PI / we;
-  o.dt = Te / 100, o.ramp = 2 * Te;
-  const char *names[7] = {"linear restoring, lagged", "exact restoring, lagged",
-                          "linear restoring, iterated", "exact, incident surface",
-                          "exact restoring, lagged, 2 threads",
-                          "exact restoring, lagged, hydrodynamics every 2nd step",
-                          "exact restoring, lagged, 2 threads, hydrodynamics every 2nd step"};
-  double us1 = 0;
-  for (int k = 0; k < 7; k++) {
-    o.restoring = (k == 1 || k >= 3) ? TDS_TD_EXACT : TDS_TD_LINEAR;
-    o.coupling = k == 2 ? TDS_TD_ITERATED : TDS_TD_LAGGED;
-    o.free_surface = k == 3 ? TDS_TD_INCIDENT : TDS_TD_CALM;
-    o.threads = (k == 4 || k == 6) ? 2 : 1;
-    o.update_every = k >= 5 ? 2 : 1;
-    tds_td *td;
-    if (tds_td_new(h, &o, NULL, NULL, &td, &e)) {
-      printf("bench_timedomain: %s\n", e.msg);
-      return 1;
-    }
-    int n = 300;
-    for (int i = 0; i < 20; i++) /* past the cold starts */
-      tds_td_step(td, NULL, &e);
-    double t0 = now(), c0 = cpu();
-    for (int i = 0; i < n; i++)
-      if (tds_td_step(td, NULL, &e)) {
-        printf("bench_timedomain: %s\n", e.msg);
-        return 1;
-      }
-    double wall = (now() - t0) / n * 1e6, cpuus = (cpu() - c0) / n * 1e6;
-    /* One thread: the CPU time of the step is the cost on one core (on a
-     * shared machine the wall clock adds the time the process waited for
-     * its core).  Two threads: the wall clock (their CPU times add up). */
-    int threaded = o.threads > 1;
-    double us = threaded ? wall : cpuus;
-    size_t wet = tds_td_coefficients(td)->wet;
-    printf("time step (%s): %.0f us per step (%s; %s %.0f), %.1f us per wet section (%zu), "
-           "real-time factor %.2f (model), %.1f (100 m ship)",
-           names[k], us, threaded ? "wall" : "CPU", threaded ? "CPU" : "wall",
-           threaded ? cpuus : wall, us / (double)wet, wet, o.dt / (us * 1e-6),
-           o.dt * sqrt(100 / L) / (us * 1e-6));
-    if (k == 1)
-      us1 = wall;
-    if (k >= 4)
-      printf(", wall-clock speed-up %.2f over the default", us1 / wall);
-    printf("%s\n", k < 2 ? (us > 1000 ? " (goal 1000 us: missed)" : " (goal 1000 us: met)") : "");
-    tds_td_free(td);
-  }
   /* The rooms along the default run's own attitudes (exact restoring,
    * lagged, 300 steps recorded): the wetted sections, the hydrostatics,
    * each section's mapping warm-started from its previous step (as
@@ -168,7 +113,7 @@ int main(void)
   double t_map = 0, t_rad = 0, t_radh = 0, t_fk = 0;
   tds_rad2d_result rr;
   tds_wave wv;
-  tds_wave_init(&wv, 1.0, w0, TDS_PI, U, g, &e);
+  tds_wave_init(&wv, 1.0, w0, o.heading, U, g, &e);
   double complex fk[3];
   for (int r = 0; r < nrec; r++) {
     tds_wetted_sections(ww, X[r], NULL, 0, &secs, &hydro, &winfo, &e);
@@ -199,13 +144,16 @@ int main(void)
   }
   double q = 1e6 / (double)nwet;
   t_map *= q, t_rad *= q, t_radh *= q, t_fk *= q;
-  printf("rooms along the run (%d steps): wetted sections %.1f us (all %zu), hydrostatics %.1f us; "
+  double roll = 0;
+  for (int i = 0; i < nrec; i++)
+    roll = fmax(roll, fabs(X[i][3]) / TDS_DEG);
+  printf("rooms along the %s run (%d steps, roll up to %.1f deg): wetted sections %.1f us (all %zu), hydrostatics %.1f us; "
          "per section: warm mapping %.1f us (%.2f iterations), 2D solve %.1f us all modes, "
          "%.1f us heave alone, Froude-Krylov %.1f us\n",
-         nrec, t_wet, ns, t_hyd, t_map, (double)its / (double)nwet, t_rad, t_radh, t_fk);
-  printf("per section, warm mapping + 2D solve: %.1f us all modes, %.1f us heave alone "
+         label, nrec, roll, t_wet, ns, t_hyd, t_map, (double)its / (double)nwet, t_rad, t_radh, t_fk);
+  printf("%s run, per section, warm mapping + 2D solve: %.1f us all modes, %.1f us heave alone "
          "(goal 40 us)\n",
-         t_map + t_rad, t_map + t_radh);
+         label, t_map + t_rad, t_map + t_radh);
   free(X);
   for (size_t i = 0; i < ns; i++)
     tds_map_warm_free(st[i]);
@@ -215,6 +163,77 @@ int main(void)
   tds_map_ws_free(mw);
   tds_rad2d_ws_free(rw);
   tds_wetted_ws_free(ww);
+  return 0;
+}
+
+int main(void)
+{
+  tds_hull *h;
+  tds_error e;
+  if (tds_hull_load("hulls/series60.hull", NULL, &h, &e)) {
+    printf("bench_timedomain: %s\n", e.msg);
+    return 1;
+  }
+  const double L = 3.048, g = 9.81, U = 0.2 * sqrt(g * L), w0 = 4.0;
+  tds_td_opts o;
+  tds_td_opts_default(&o);
+  o.amplitude = L / 100, o.omega = w0, o.heading = TDS_PI, o.speed = U;
+  o.modes = (1u << 2) | (1u << 4);
+  double we = w0 + w0 * w0 / g * U, Te = 2 * TDS_PI / we;
+  o.dt = Te / 100, o.ramp = 2 * Te;
+  const char *names[7] = {"linear restoring, lagged", "exact restoring, lagged",
+                          "linear restoring, iterated", "exact, incident surface",
+                          "exact restoring, lagged, 2 threads",
+                          "exact restoring, lagged, hydrodynamics every 2nd step",
+                          "exact restoring, lagged, 2 threads, hydrodynamics every 2nd step"};
+  double us1 = 0;
+  for (int k = 0; k < 7; k++) {
+    o.restoring = (k == 1 || k >= 3) ? TDS_TD_EXACT : TDS_TD_LINEAR;
+    o.coupling = k == 2 ? TDS_TD_ITERATED : TDS_TD_LAGGED;
+    o.free_surface = k == 3 ? TDS_TD_INCIDENT : TDS_TD_CALM;
+    o.threads = (k == 4 || k == 6) ? 2 : 1;
+    o.update_every = k >= 5 ? 2 : 1;
+    tds_td *td;
+    if (tds_td_new(h, &o, NULL, NULL, &td, &e)) {
+      printf("bench_timedomain: %s\n", e.msg);
+      return 1;
+    }
+    int n = 300;
+    for (int i = 0; i < 20; i++) /* past the cold starts */
+      tds_td_step(td, NULL, &e);
+    double t0 = now(), c0 = cpu();
+    for (int i = 0; i < n; i++)
+      if (tds_td_step(td, NULL, &e)) {
+        printf("bench_timedomain: %s\n", e.msg);
+        return 1;
+      }
+    double wall = (now() - t0) / n * 1e6, cpuus = (cpu() - c0) / n * 1e6;
+    /* One thread: the CPU time of the step is the cost on one core (on a
+     * shared machine the wall clock adds the time the process waited for
+     * its core).  Two threads: the wall clock (their CPU times add up). */
+    int threaded = o.threads > 1;
+    double us = threaded ? wall : cpuus;
+    size_t wet = tds_td_coefficients(td)->wet;
+    printf("time step (%s): %.0f us per step (%s; %s %.0f), %.1f us per wet section (%zu), "
+           "real-time factor %.2f (model), %.1f (100 m ship)",
+           names[k], us, threaded ? "wall" : "CPU", threaded ? "CPU" : "wall",
+           threaded ? cpuus : wall, us / (double)wet, wet, o.dt / (us * 1e-6),
+           o.dt * sqrt(100 / L) / (us * 1e-6));
+    if (k == 1)
+      us1 = wall;
+    if (k >= 4)
+      printf(", wall-clock speed-up %.2f over the default", us1 / wall);
+    printf("%s\n", k < 2 ? (us > 1000 ? " (goal 1000 us: missed)" : " (goal 1000 us: met)") : "");
+    tds_td_free(td);
+  }
+  if (rooms(h, o, w0, we, U, g, "head-sea") != 0)
+    return 1;
+  /* the same in oblique seas (135 degrees, sway, heave, roll, pitch, yaw):
+   * the sections heel, so every 2D problem is asymmetric (one 40 x 25
+   * least-squares problem instead of two half-size parity blocks) */
+  o.heading = 0.75 * TDS_PI, o.modes = 0x3e;
+  if (rooms(h, o, w0, w0 - w0 * w0 / g * U * cos(o.heading), U, g, "oblique-sea") != 0)
+    return 1;
   tds_hull_free(h);
   return 0;
 }
