@@ -32,7 +32,7 @@ ALL_LDFLAGS = $(EXTRA_CFLAGS) $(LDFLAGS)
 ENGINE_SRC = $(filter-out src/lua_%.c src/repl.c src/main.c,$(wildcard src/*.c))
 SHELL_SRC  = $(wildcard src/lua_*.c src/repl.c src/main.c)
 ENGINE_OBJ = $(ENGINE_SRC:src/%.c=$(BUILD)/obj/%.o)
-VARIANT_SRC = src/radiation2d.c src/mapping.c src/wetted.c
+VARIANT_SRC = src/radiation2d.c src/mapping.c src/wetted.c src/meshclip.c src/hydrostatics.c
 VARIANT_OBJ = $(VARIANT_SRC:src/%.c=$(BUILD)/obj/%_avx2.o)
 AVX2_FLAGS  = $(if $(findstring x86_64,$(shell $(CC) -dumpmachine 2>/dev/null)),-mavx2 -mno-fma)
 SHELL_OBJ  = $(SHELL_SRC:src/%.c=$(BUILD)/obj/%.o)

@@ -1,17 +1,20 @@
 /* cpu.h — which instruction set the hot code runs on.
  *
  * The files listed as VARIANT_SRC in the Makefile (the wetted sections,
- * the conformal mapping, the 2D radiation solve) are compiled twice: for
+ * the hydrostatics and their band clipping, the conformal mapping, the 2D
+ * radiation solve) are compiled twice: for
  * the baseline instruction set, and once more with -DTDS_VARIANT_AVX2
  * (plus -mavx2 -mno-fma on x86-64) into their *_avx2 objects, where every
  * global name of the file takes the suffix _avx2 (a block of #defines at
- * the file's top).  The hot entry points of the baseline object
- * (tds_wetted_sections, tds_map_multi_warm, tds_rad2d_solve) call the
+ * the file's top; a file whose variant should call another's variant
+ * names that one's functions there too).  The hot entry points of the
+ * baseline object (tds_wetted_sections, tds_hydro_compute_ws,
+ * tds_hydro_force_wave_ws, tds_map_multi_warm, tds_rad2d_solve) call the
  * variant's when tds_cpu_avx2() says so.  Without FMA, and with no
  * reassociation (ISO C: no contraction, no fast-math), both objects do
  * the same IEEE operations in the same order, the wider vectors only doing
  * more of them at once, so the two give the same results bit for bit
- * (tests wetted-isa-100, mapping-isa-100, rad2d-isa-100).
+ * (tests wetted-isa-100, hydro-isa-100, mapping-isa-100, rad2d-isa-100).
  */
 #ifndef TDS_CPU_H
 #define TDS_CPU_H

@@ -12,6 +12,31 @@
  * g (dimensions), restored here.  Rows/columns: surge, sway, heave, roll,
  * pitch, yaw; F = -C xi.
  */
+/* This file is also compiled as the AVX2 variant (cpu.h): there every
+ * global name takes the suffix _avx2, the band clipping's
+ * included (its variant), and tds_hydro_compute_ws and
+ * tds_hydro_force_wave_ws of the baseline object call that object's ones
+ * when tds_cpu_avx2(). */
+#ifdef TDS_VARIANT_AVX2
+#define tds_hydro_compute tds_hydro_compute_avx2
+#define tds_hydro_compute_buf tds_hydro_compute_buf_avx2
+#define tds_hydro_compute_ws tds_hydro_compute_ws_avx2
+#define tds_hydro_equilibrium tds_hydro_equilibrium_avx2
+#define tds_hydro_force_wave tds_hydro_force_wave_avx2
+#define tds_hydro_force_wave_ws tds_hydro_force_wave_ws_avx2
+#define tds_hydro_mass_matrix tds_hydro_mass_matrix_avx2
+#define tds_hydro_particulars tds_hydro_particulars_avx2
+#define tds_hydro_ws_free tds_hydro_ws_free_avx2
+#define tds_hydro_ws_new tds_hydro_ws_new_avx2
+#define tds_hydro_ws_scratch tds_hydro_ws_scratch_avx2
+#define tds_meshclip tds_meshclip_avx2
+#define tds_meshclip_banded tds_meshclip_banded_avx2
+#define tds_meshclip_bands_free tds_meshclip_bands_free_avx2
+#define tds_meshclip_bands_new tds_meshclip_bands_new_avx2
+#define tds_meshclip_bands_set_cones tds_meshclip_bands_set_cones_avx2
+#define tds_meshclip_mirrored tds_meshclip_mirrored_avx2
+#define tds_meshclip_precompute tds_meshclip_precompute_avx2
+#endif
 #include "hydrostatics.h"
 
 #include <math.h>
@@ -19,6 +44,7 @@
 #include <string.h>
 
 #include "attitude.h"
+#include "cpu.h"
 #include "meshclip.h"
 
 static int clip(const tds_hull *h, const double xi[6], tds_frame *f, tds_meshclip_result *res,
@@ -211,8 +237,20 @@ void tds_hydro_ws_free(tds_hydro_ws *w)
 
 double *tds_hydro_ws_scratch(tds_hydro_ws *w) { return w->scratch; }
 
+#ifndef TDS_VARIANT_AVX2
+void tds_hydro_compute_ws_avx2(tds_hydro_ws *w, const double xi[6], tds_hydro *out);
+void tds_hydro_force_wave_ws_avx2(tds_hydro_ws *ws, const double xi[6], const tds_wave *w,
+                                  double t, double force[3], double moment[3]);
+#endif
+
 void tds_hydro_compute_ws(tds_hydro_ws *w, const double xi[6], tds_hydro *out)
 {
+#ifndef TDS_VARIANT_AVX2
+  if (tds_cpu_avx2()) {
+    tds_hydro_compute_ws_avx2(w, xi, out);
+    return;
+  }
+#endif
   compute(w->h, xi, out, w->scratch, w->bands, w->wet);
 }
 
@@ -498,6 +536,12 @@ static void wave_cut(void *ctx, size_t t)
 void tds_hydro_force_wave_ws(tds_hydro_ws *ws, const double xi[6], const tds_wave *w, double t,
                              double force[3], double moment[3])
 {
+#ifndef TDS_VARIANT_AVX2
+  if (tds_cpu_avx2()) {
+    tds_hydro_force_wave_ws_avx2(ws, xi, w, t, force, moment);
+    return;
+  }
+#endif
   const tds_hull *h = ws->h;
   if (!ws->pcum) {
     tds_hydro_force_wave(h, xi, w, t, ws->scratch, force, moment);

@@ -46,7 +46,7 @@ int main(void)
   printf("bench_yardstick: dependent multiply-add %.2f ns, independent %.3f ns each "
          "(this machine now; best of 3)%s\n",
          best_chain / CHAIN * 1e9, best_tp / ((double)SWEEPS * N) * 1e9, sink == 0 ? " " : "");
-  printf("bench_yardstick: wetted sections, mapping and 2D solve run the %s\n",
+  printf("bench_yardstick: wetted sections, hydrostatics, mapping and 2D solve run the %s\n",
          tds_cpu_avx2() ? "AVX2 build (TDSTRIP_NO_AVX2=1: the baseline)"
                         : "baseline build (no AVX2 here, or TDSTRIP_NO_AVX2 set)");
   return 0;
