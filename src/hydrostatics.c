@@ -12,31 +12,7 @@
  * g (dimensions), restored here.  Rows/columns: surge, sway, heave, roll,
  * pitch, yaw; F = -C xi.
  */
-/* This file is also compiled as the AVX2 variant (cpu.h): there every
- * global name takes the suffix _avx2, the band clipping's
- * included (its variant), and tds_hydro_compute_ws and
- * tds_hydro_force_wave_ws of the baseline object call that object's ones
- * when tds_cpu_avx2(). */
-#ifdef TDS_VARIANT_AVX2
-#define tds_hydro_compute tds_hydro_compute_avx2
-#define tds_hydro_compute_buf tds_hydro_compute_buf_avx2
-#define tds_hydro_compute_ws tds_hydro_compute_ws_avx2
-#define tds_hydro_equilibrium tds_hydro_equilibrium_avx2
-#define tds_hydro_force_wave tds_hydro_force_wave_avx2
-#define tds_hydro_force_wave_ws tds_hydro_force_wave_ws_avx2
-#define tds_hydro_mass_matrix tds_hydro_mass_matrix_avx2
-#define tds_hydro_particulars tds_hydro_particulars_avx2
-#define tds_hydro_ws_free tds_hydro_ws_free_avx2
-#define tds_hydro_ws_new tds_hydro_ws_new_avx2
-#define tds_hydro_ws_scratch tds_hydro_ws_scratch_avx2
-#define tds_meshclip tds_meshclip_avx2
-#define tds_meshclip_banded tds_meshclip_banded_avx2
-#define tds_meshclip_bands_free tds_meshclip_bands_free_avx2
-#define tds_meshclip_bands_new tds_meshclip_bands_new_avx2
-#define tds_meshclip_bands_set_cones tds_meshclip_bands_set_cones_avx2
-#define tds_meshclip_mirrored tds_meshclip_mirrored_avx2
-#define tds_meshclip_precompute tds_meshclip_precompute_avx2
-#endif
+/* Also compiled as the AVX2 variant (cpu.h; the names: hydrostatics.h). */
 #include "hydrostatics.h"
 
 #include <math.h>

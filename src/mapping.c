@@ -78,25 +78,7 @@
  * nothing (LAPACK is called column-major through tds_la_lstsq_cm with the
  * workspace's work array).
  */
-/* This file is also compiled as the AVX2 variant (cpu.h): there every
- * global name takes the suffix _avx2, and the two mapping entry points of
- * the baseline object call that object's ones when tds_cpu_avx2(). */
-#ifdef TDS_VARIANT_AVX2
-#define tds_map_area tds_map_area_avx2
-#define tds_map_conformal tds_map_conformal_avx2
-#define tds_map_eval tds_map_eval_avx2
-#define tds_map_lewis tds_map_lewis_avx2
-#define tds_map_lewis_limits tds_map_lewis_limits_avx2
-#define tds_map_lewis_pts tds_map_lewis_pts_avx2
-#define tds_map_multi tds_map_multi_avx2
-#define tds_map_multi_warm tds_map_multi_warm_avx2
-#define tds_map_opts_default tds_map_opts_default_avx2
-#define tds_map_warm_free tds_map_warm_free_avx2
-#define tds_map_warm_new tds_map_warm_new_avx2
-#define tds_map_ws_free tds_map_ws_free_avx2
-#define tds_map_ws_new tds_map_ws_new_avx2
-#define tds_map_ws_new_slots tds_map_ws_new_slots_avx2
-#endif
+/* Also compiled as the AVX2 variant (cpu.h; the names: mapping.h). */
 #include "mapping.h"
 
 #include <complex.h>

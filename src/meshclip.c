@@ -1,16 +1,5 @@
 /* meshclip.c — see meshclip.h. */
-/* This file is also compiled as the AVX2 variant (cpu.h): there every
- * global name takes the suffix _avx2 (the hydrostatics' and wetted
- * sections' variants call these). */
-#ifdef TDS_VARIANT_AVX2
-#define tds_meshclip tds_meshclip_avx2
-#define tds_meshclip_banded tds_meshclip_banded_avx2
-#define tds_meshclip_bands_free tds_meshclip_bands_free_avx2
-#define tds_meshclip_bands_new tds_meshclip_bands_new_avx2
-#define tds_meshclip_bands_set_cones tds_meshclip_bands_set_cones_avx2
-#define tds_meshclip_mirrored tds_meshclip_mirrored_avx2
-#define tds_meshclip_precompute tds_meshclip_precompute_avx2
-#endif
+/* Also compiled as the AVX2 variant (cpu.h; the names: meshclip.h). */
 #include "meshclip.h"
 
 #include <float.h>

@@ -10,22 +10,7 @@
  * columns with 7 right-hand sides, a 2-column complex Gram–Schmidt for the
  * source and dipole coefficients, and Gauss–Legendre sums for the forces.
  */
-/* This file is also compiled as the AVX2 variant (cpu.h): there every
- * global name takes the suffix _avx2, and tds_rad2d_solve of the baseline
- * object calls that object's one when tds_cpu_avx2(). */
-#ifdef TDS_VARIANT_AVX2
-#define tds_rad2d_excitation tds_rad2d_excitation_avx2
-#define tds_rad2d_expint tds_rad2d_expint_avx2
-#define tds_rad2d_froude_krylov tds_rad2d_froude_krylov_avx2
-#define tds_rad2d_params_default tds_rad2d_params_default_avx2
-#define tds_rad2d_solve tds_rad2d_solve_avx2
-#define tds_rad2d_source tds_rad2d_source_avx2
-#define tds_rad2d_ws_free tds_rad2d_ws_free_avx2
-#define tds_rad2d_ws_nan tds_rad2d_ws_nan_avx2
-#define tds_rad2d_ws_new tds_rad2d_ws_new_avx2
-#define tds_rad2d_ws_nmp tds_rad2d_ws_nmp_avx2
-#define tds_rad2d_ws_sweep tds_rad2d_ws_sweep_avx2
-#endif
+/* Also compiled as the AVX2 variant (cpu.h; the names: radiation2d.h). */
 #include "radiation2d.h"
 
 #include <float.h>

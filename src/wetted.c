@@ -1,28 +1,7 @@
 /* wetted.c — equivalent sections: plane–mesh cuts (4.5)-(4.6), loops,
  * clipping at the calm water or the wave surface, clean contours, GZ.
  * Conventions and the treatment of every special case: wetted.h. */
-/* This file is also compiled as the AVX2 variant (cpu.h): there every
- * global name takes the suffix _avx2, the band clipping's included (its
- * variant), and tds_wetted_sections of the baseline object calls that
- * object's one when tds_cpu_avx2(). */
-#ifdef TDS_VARIANT_AVX2
-#define tds_wetted_cut tds_wetted_cut_avx2
-#define tds_wetted_gz tds_wetted_gz_avx2
-#define tds_wetted_nsections tds_wetted_nsections_avx2
-#define tds_wetted_opts_default tds_wetted_opts_default_avx2
-#define tds_wetted_sections tds_wetted_sections_avx2
-#define tds_wetted_set_opts tds_wetted_set_opts_avx2
-#define tds_wetted_ws_create tds_wetted_ws_create_avx2
-#define tds_wetted_ws_free tds_wetted_ws_free_avx2
-#define tds_wetted_ws_new tds_wetted_ws_new_avx2
-#define tds_meshclip tds_meshclip_avx2
-#define tds_meshclip_banded tds_meshclip_banded_avx2
-#define tds_meshclip_bands_free tds_meshclip_bands_free_avx2
-#define tds_meshclip_bands_new tds_meshclip_bands_new_avx2
-#define tds_meshclip_bands_set_cones tds_meshclip_bands_set_cones_avx2
-#define tds_meshclip_mirrored tds_meshclip_mirrored_avx2
-#define tds_meshclip_precompute tds_meshclip_precompute_avx2
-#endif
+/* Also compiled as the AVX2 variant (cpu.h; the names: wetted.h). */
 #include "wetted.h"
 
 #include <float.h>

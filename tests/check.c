@@ -83,3 +83,15 @@ int check_summary(void)
   printf("%d tests, %d passed, %d failed\n", ntests, ntests - nfailed, nfailed);
   return nfailed ? 1 : 0;
 }
+
+void check_random_attitude(unsigned *seed, double T, double xi[6])
+{
+  double r[5];
+  for (int j = 0; j < 5; j++) {
+    *seed = *seed * 1103515245u + 12345u;
+    r[j] = (double)(*seed >> 8) / 16777216.0 - 0.5;
+  }
+  const double deg = 3.14159265358979323846 / 180;
+  xi[0] = 0, xi[1] = 0.2 * T * r[0], xi[2] = 0.3 * T * r[1];
+  xi[3] = 120 * r[2] * deg, xi[4] = 60 * r[3] * deg, xi[5] = 60 * r[4] * deg;
+}

@@ -24,4 +24,9 @@ int check_true(const char *id, int cond, const char *fmt, ...)
 int check_status(const char *id, int status, int expected, const char *msg, const char *substr);
 int check_summary(void);
 
+/* A random attitude for the sweeps (a fixed linear congruential sequence
+ * from *seed): sway ±0.1 T, heave ±0.15 T, roll ±60, pitch and yaw ±30
+ * degrees, surge 0; T a draught, m. */
+void check_random_attitude(unsigned *seed, double T, double xi[6]);
+
 #endif

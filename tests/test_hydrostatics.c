@@ -58,13 +58,8 @@ static void test_isa(void)
     tds_wave_init(&wv, L / 50, sqrt(9.81 * 2 * TDS_PI / L), 135 * TDS_DEG, 1.0, 9.81, &e);
     unsigned seed = 5;
     for (int k = 0; k < 200; k++) {
-      double r[5];
-      for (int j = 0; j < 5; j++) {
-        seed = seed * 1103515245u + 12345u;
-        r[j] = (double)(seed >> 8) / 16777216.0 - 0.5;
-      }
-      const double xi[6] = {0, 0.2 * T * r[0], 0.3 * T * r[1], 120 * r[2] * TDS_DEG,
-                            60 * r[3] * TDS_DEG, 60 * r[4] * TDS_DEG};
+      double xi[6];
+      check_random_attitude(&seed, T, xi);
       tds_hydro ha, hb;
       memset(&ha, 0, sizeof ha), memset(&hb, 0, sizeof hb);
       tds_cpu_set_avx2(0);

@@ -1386,13 +1386,8 @@ static void test_isa(void)
     tds_wave_init(&wv, L / 50, sqrt(9.81 * 2 * TDS_PI / L), 135 * TDS_DEG, 1.0, 9.81, &e);
     unsigned seed = 11;
     for (int k = 0; k < 200; k++) {
-      double r[5];
-      for (int j = 0; j < 5; j++) {
-        seed = seed * 1103515245u + 12345u;
-        r[j] = (double)(seed >> 8) / 16777216.0 - 0.5;
-      }
-      const double xi[6] = {0, 0.2 * T * r[0], 0.3 * T * r[1], 120 * r[2] * TDS_DEG,
-                            60 * r[3] * TDS_DEG, 60 * r[4] * TDS_DEG};
+      double xi[6];
+      check_random_attitude(&seed, T, xi);
       const tds_wave *wave = k % 4 == 3 ? &wv : NULL;
       const tds_section *sa, *ha, *sb, *hb;
       const tds_wetted_info *ia, *ib;
