@@ -5,9 +5,9 @@
  * radiation solve) are compiled twice: for
  * the baseline instruction set, and once more with -DTDS_VARIANT_AVX2
  * (plus -mavx2 -mno-fma on x86-64) into their *_avx2 objects, where every
- * global name of the file takes the suffix _avx2 (a block of #defines at
- * the file's top; a file whose variant should call another's variant
- * names that one's functions there too).  The hot entry points of the
+ * global name of the file takes the suffix _avx2 (a block of #defines in
+ * the file's header, so that a variant calling another module's variant
+ * functions gets their _avx2 names too).  The hot entry points of the
  * baseline object (tds_wetted_sections, tds_hydro_compute_ws,
  * tds_hydro_force_wave_ws, tds_map_multi_warm, tds_rad2d_solve) call the
  * variant's when tds_cpu_avx2() says so.  Without FMA, and with no
