@@ -1781,9 +1781,11 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
   size_t n = r->n;
   if (!r->closed) {
     /* from the port (smaller y) intercept round the keel */
-    int rev = src[0].y > src[n - 1].y;
-    for (size_t i = 0; i < n; i++)
-      out->p[i] = src[rev ? n - 1 - i : i];
+    if (src[0].y > src[n - 1].y)
+      for (size_t i = 0; i < n; i++)
+        out->p[i] = src[n - 1 - i];
+    else
+      memcpy(out->p, src, n * sizeof *src);
   } else {
     /* from the highest point, in the sense of a wet contour (negative
      * shoelace in (y, z down): port -> keel -> starboard) */
