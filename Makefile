@@ -53,7 +53,8 @@ $(BUILD)/obj/%.o: src/%.c $(wildcard src/*.h)
 	$(CC) $(ALL_CFLAGS) -c -o $@ $<
 
 # Hot files compiled a second time, their entry points for AVX2 without
-# FMA (same results bit for bit, chosen at run time: src/cpu.h).
+# FMA (same results bit for bit, chosen at run time: src/cpu.h).  -mno-fma
+# matters with clang, which contracts a*b + c where FMA exists.
 $(BUILD)/obj/%_avx2.o: src/%.c $(wildcard src/*.h)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -DTDS_VARIANT_AVX2 $(AVX2_FLAGS) -c -o $@ $<
