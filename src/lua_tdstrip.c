@@ -1,4 +1,5 @@
 /* lua_tdstrip.c — builds the `tdstrip` table from the room openers. */
+#include "cpu.h"
 #include "lua_tdstrip.h"
 
 #include <lauxlib.h>
@@ -53,6 +54,8 @@ int tdslua_open(lua_State *L)
   lua_newtable(L);
   lua_pushstring(L, TDS_VERSION);
   lua_setfield(L, -2, "version");
+  lua_pushstring(L, tds_cpu_avx2() ? "avx2" : "baseline");
+  lua_setfield(L, -2, "isa");
   for (size_t i = 0; openers[i]; i++)
     openers[i](L);
   return 1;

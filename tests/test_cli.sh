@@ -31,6 +31,12 @@ version=$("$T" -e 'io.write(tdstrip.version)' 2>/dev/null)
 run -- "$T" -v
 is cli-100 "-v prints the version" "tdstrip $version (Lua 5.4" "$(out | cut -c1-$((${#version} + 17)))"
 is cli-101 "-v exits 0" 0 "$rc"
+isa=$("$T" -e 'io.write(tdstrip.isa)' 2>/dev/null)
+case "$isa" in avx2|baseline) ok cli-102 "tdstrip.isa is avx2 or baseline ($isa)" ;;
+  *) bad cli-102 "tdstrip.isa: got [$isa]" ;; esac
+is cli-103 "TDSTRIP_NO_AVX2=1: tdstrip.isa is baseline" baseline \
+  "$(TDSTRIP_NO_AVX2=1 "$T" -e 'io.write(tdstrip.isa)' 2>/dev/null)"
+is cli-104 "-v names the build" "baseline build)" "$(TDSTRIP_NO_AVX2=1 "$T" -v | sed 's/.*, //')"
 
 run -- "$T" -e 'print(1 + 1)'
 is cli-110 "-e runs a chunk" 2 "$(out)"
