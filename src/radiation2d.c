@@ -116,7 +116,6 @@ static void gauss_legendre(size_t n, double *x, double *w)
     x[n / 2] = 0; /* exact middle node */
 }
 
-
 tds_rad2d_ws *tds_rad2d_ws_new(size_t n_mp, size_t n_an)
 {
   if (n_mp == 0)
