@@ -3,8 +3,8 @@
 
 #include <stdlib.h>
 
-static int have_avx2; /* written before main (constructor) or by tds_cpu_set_avx2 */
-static int allowed = 1;
+static int have_avx2;   /* the CPU's answer, read once before main */
+static int allowed = 1; /* TDSTRIP_NO_AVX2 unset, or tds_cpu_set_avx2(1) */
 
 static int cpu_has_avx2(void)
 {
@@ -24,8 +24,4 @@ __attribute__((constructor)) static void cpu_init(void)
 
 int tds_cpu_avx2(void) { return allowed && have_avx2; }
 
-void tds_cpu_set_avx2(int on)
-{
-  allowed = on != 0;
-  have_avx2 = cpu_has_avx2();
-}
+void tds_cpu_set_avx2(int on) { allowed = on != 0; }

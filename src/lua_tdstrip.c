@@ -1,8 +1,9 @@
 /* lua_tdstrip.c — builds the `tdstrip` table from the room openers. */
-#include "cpu.h"
 #include "lua_tdstrip.h"
 
 #include <lauxlib.h>
+
+#include "cpu.h"
 
 int tdslua_error(lua_State *L, const tds_error *err)
 {

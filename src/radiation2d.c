@@ -620,7 +620,8 @@ static void reflect_cols(size_t n, size_t j, size_t ld, double *A, double tau, d
  * 0..ncol-1 of those columns.  Rows ncol..n-1 of them then hold the part
  * of Q^T b orthogonal to the range: their inner products are those of the
  * least-squares residuals.  ld even; av, tv: n doubles of scratch.
- * Row-major loops (the inner loop runs along a row), no allocation.  TDS_ESING on a zero pivot. */
+ * Row-major loops (the inner loop runs along a row), no allocation.
+ * TDS_ESING on a zero pivot. */
 static int householder_lstsq(size_t n, size_t ncol, size_t ld, double *A, double *av, double *tv,
                              tds_error *err)
 {
