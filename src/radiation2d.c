@@ -42,6 +42,9 @@ struct tds_rad2d_ws {
   double mc_a, mc_c[TDS_MAP_MAXC];
   unsigned mc_hits;              /* solves that reused mc since it was built */
   int sweep_ne;                  /* the normal-equation route allowed (tds_rad2d_ws_sweep) */
+  int general_qr;                /* 1: the general route by QR always (tds_rad2d_ws_general_qr) */
+  double *gm;                    /* (2 n_mp + 1 + NRHS)²: the general route's normal equations */
+  double *gx;                    /* (2 n_mp + 1) x 8: their solutions (NRHS, padded) */
   /* normal equations of the two parity blocks, map-only parts (see
    * solve_block_ne); valid with mc, for the roll-centre depth ne_zc */
   double *ne;
@@ -145,6 +148,8 @@ tds_rad2d_ws *tds_rad2d_ws_new(size_t n_mp, size_t n_an)
   w->phi01 = malloc(2 * n_an * sizeof *w->phi01);
   w->phim = malloc(n_an * nm * sizeof *w->phim);
   w->aug = malloc(n_an * (nc + NRHS) * sizeof *w->aug);
+  w->gm = malloc((nc + NRHS) * (nc + NRHS) * sizeof *w->gm);
+  w->gx = malloc(nc * 8 * sizeof *w->gx);
   w->av = malloc(n_an * sizeof *w->av);
   w->tv = malloc(n_an * sizeof *w->tv);
   w->sym = malloc((n_an / 2 + 1) * (n_mp + 7) * sizeof *w->sym);
@@ -167,7 +172,7 @@ tds_rad2d_ws *tds_rad2d_ws_new(size_t n_mp, size_t n_an)
   w->fdy = malloc(n_an * sizeof *w->fdy);
   w->fdz = malloc(n_an * sizeof *w->fdz);
   if (!w->theta || !w->wq || !w->sw || !w->sth || !w->cth || !w->y || !w->z || !w->dy || !w->dz || !w->phi ||
-      !w->phi01 || !w->phim || !w->aug || !w->av || !w->tv || !w->sym || !w->mc || !w->ne || !w->e0 || !w->e1 || !w->za || !w->zb ||
+      !w->phi01 || !w->phim || !w->aug || !w->gm || !w->gx || !w->av || !w->tv || !w->sym || !w->mc || !w->ne || !w->e0 || !w->e1 || !w->za || !w->zb ||
       !w->pr || !w->pi || !w->qer || !w->qei || !w->qor || !w->qoi || !w->inv || !w->fy || !w->fz || !w->fdy || !w->fdz) {
     tds_rad2d_ws_free(w);
     return NULL;
@@ -218,6 +223,8 @@ void tds_rad2d_ws_free(tds_rad2d_ws *w)
   free(w->phi01);
   free(w->phim);
   free(w->aug);
+  free(w->gm);
+  free(w->gx);
   free(w->av);
   free(w->tv);
   free(w->sym);
@@ -243,6 +250,7 @@ void tds_rad2d_ws_free(tds_rad2d_ws *w)
 
 size_t tds_rad2d_ws_nan(const tds_rad2d_ws *w) { return w->n_an; }
 void tds_rad2d_ws_sweep(tds_rad2d_ws *w, int on) { w->sweep_ne = on != 0; }
+void tds_rad2d_ws_general_qr(tds_rad2d_ws *w, int on) { w->general_qr = on != 0; }
 size_t tds_rad2d_ws_nmp(const tds_rad2d_ws *w) { return w->n_mp; }
 
 /* ---- e^u E1(u) ---- */
@@ -728,6 +736,303 @@ static int gram_schmidt(tds_rad2d_ws *w, const double *R, size_t ld, size_t c0, 
     P0[k] = (b0 - r01 * P1[k]) / n0;
   }
   return TDS_OK;
+}
+
+/* ---- the general route by normal equations ----
+ * The general (asymmetric) least-squares problem is small and well
+ * conditioned: the real multipole + constant columns A (n x ncol) of a
+ * mapped section have cond(A) < 10 (measured with LAPACK's SVD on heeled
+ * Series 60 sections, see the tests), so the normal equations AᵀA x = Aᵀb
+ * lose nothing that matters (cond² ε < 1e-13) and cost less than the
+ * Householder pass: one symmetric product of the augmented matrix [A | b]
+ * with itself (a rank-1 update per row, along the rows: wide vectors),
+ * then a Cholesky elimination of the ncol pivots carried through the
+ * right-hand-side columns.  That leaves R (RᵀR = AᵀA, the QR's R up to
+ * signs), Y = R⁻ᵀAᵀb, and in the trailing block the inner products of
+ * the least-squares residuals, <r_a, r_b> = <a, b> - Y_aᵀY_b: all the
+ * complex 2-column step needs (no residual vector is formed).  A pivot
+ * below 1e-4 of its column's squared norm (the column less than 1 % out of
+ * the span of the others), or a wave column nearly in the span, sends the
+ * solve back to the QR route (the residual inner products are then too
+ * cancelled to trust). */
+
+/* M[a][b] = Σ_q X[q][a] X[q][b] for the row-major n x ld X into the ld x ld
+ * M, for b >= a (and, in 4-row blocks, some b < a: the same sums), each
+ * sum in q order from the first row: the same operations in both builds,
+ * whatever the vector width. */
+static void gram_upper(size_t n, size_t ld, const double *restrict X, double *restrict M)
+{
+  size_t a0 = 0;
+  for (; a0 + 4 <= ld; a0 += 4) {
+    size_t b = a0;
+#ifdef __AVX__
+    for (; b + 8 <= ld; b += 8) {
+      v4d s00 = {0, 0, 0, 0}, s01 = s00, s10 = s00, s11 = s00, s20 = s00, s21 = s00, s30 = s00,
+          s31 = s00;
+      for (size_t q = 0; q < n; q++) {
+        const double *x = X + q * ld;
+        const v4d u = ld4(x + b), v = ld4(x + b + 4);
+        const v4d x0 = {x[a0], x[a0], x[a0], x[a0]};
+        const v4d x1 = {x[a0 + 1], x[a0 + 1], x[a0 + 1], x[a0 + 1]};
+        const v4d x2 = {x[a0 + 2], x[a0 + 2], x[a0 + 2], x[a0 + 2]};
+        const v4d x3 = {x[a0 + 3], x[a0 + 3], x[a0 + 3], x[a0 + 3]};
+        s00 += x0 * u, s01 += x0 * v, s10 += x1 * u, s11 += x1 * v;
+        s20 += x2 * u, s21 += x2 * v, s30 += x3 * u, s31 += x3 * v;
+      }
+      double *m = M + a0 * ld + b;
+      st4(m, s00), st4(m + 4, s01), st4(m + ld, s10), st4(m + ld + 4, s11);
+      st4(m + 2 * ld, s20), st4(m + 2 * ld + 4, s21), st4(m + 3 * ld, s30),
+          st4(m + 3 * ld + 4, s31);
+    }
+    for (; b + 4 <= ld; b += 4) {
+      v4d s0 = {0, 0, 0, 0}, s1 = s0, s2 = s0, s3 = s0;
+      for (size_t q = 0; q < n; q++) {
+        const double *x = X + q * ld;
+        const v4d u = ld4(x + b);
+        const v4d x0 = {x[a0], x[a0], x[a0], x[a0]};
+        const v4d x1 = {x[a0 + 1], x[a0 + 1], x[a0 + 1], x[a0 + 1]};
+        const v4d x2 = {x[a0 + 2], x[a0 + 2], x[a0 + 2], x[a0 + 2]};
+        const v4d x3 = {x[a0 + 3], x[a0 + 3], x[a0 + 3], x[a0 + 3]};
+        s0 += x0 * u, s1 += x1 * u, s2 += x2 * u, s3 += x3 * u;
+      }
+      double *m = M + a0 * ld + b;
+      st4(m, s0), st4(m + ld, s1), st4(m + 2 * ld, s2), st4(m + 3 * ld, s3);
+    }
+#endif
+    for (; b + 4 <= ld; b += 4) {
+      v2d s00 = {0, 0}, s01 = s00, s10 = s00, s11 = s00, s20 = s00, s21 = s00, s30 = s00,
+          s31 = s00;
+      for (size_t q = 0; q < n; q++) {
+        const double *x = X + q * ld;
+        const v2d u = ld2(x + b), v = ld2(x + b + 2);
+        const v2d x0 = {x[a0], x[a0]}, x1 = {x[a0 + 1], x[a0 + 1]};
+        const v2d x2 = {x[a0 + 2], x[a0 + 2]}, x3 = {x[a0 + 3], x[a0 + 3]};
+        s00 += x0 * u, s01 += x0 * v, s10 += x1 * u, s11 += x1 * v;
+        s20 += x2 * u, s21 += x2 * v, s30 += x3 * u, s31 += x3 * v;
+      }
+      double *m = M + a0 * ld + b;
+      st2(m, s00), st2(m + 2, s01), st2(m + ld, s10), st2(m + ld + 2, s11);
+      st2(m + 2 * ld, s20), st2(m + 2 * ld + 2, s21), st2(m + 3 * ld, s30),
+          st2(m + 3 * ld + 2, s31);
+    }
+    for (; b < ld; b++)
+      for (size_t i = 0; i < 4; i++) {
+        double s = 0;
+        for (size_t q = 0; q < n; q++)
+          s += X[q * ld + a0 + i] * X[q * ld + b];
+        M[(a0 + i) * ld + b] = s;
+      }
+  }
+  for (; a0 < ld; a0++)
+    for (size_t b = a0; b < ld; b++) {
+      double s = 0;
+      for (size_t q = 0; q < n; q++)
+        s += X[q * ld + a0] * X[q * ld + b];
+      M[a0 * ld + b] = s;
+    }
+}
+
+/* Row i of the elimination less pivot row j: r_i[b] -= f r_j[b] for
+ * b = from..ld-1. */
+static inline void row_update(size_t from, size_t ld, double f, const double *restrict rj,
+                              double *restrict ri)
+{
+  for (size_t b = from; b < ld; b++)
+    ri[b] -= f * rj[b];
+}
+
+/* Rows i = from..ld-1 (columns b >= i) less four pivot rows r0..r3 in
+ * turn, f_k = r_k[i]: per element the four updates of row_update in pivot
+ * order, the element held in a register between them. */
+static void update4(size_t from, size_t ld, const double *restrict r0, const double *restrict r1,
+                    const double *restrict r2, const double *restrict r3, double *restrict M)
+{
+  for (size_t i = from; i < ld; i++) {
+    double *ri = M + i * ld;
+    const double f0 = r0[i], f1 = r1[i], f2 = r2[i], f3 = r3[i];
+    size_t b = i;
+#ifdef __AVX__
+    const v4d g0 = {f0, f0, f0, f0}, g1 = {f1, f1, f1, f1}, g2 = {f2, f2, f2, f2},
+              g3 = {f3, f3, f3, f3};
+    for (; b + 4 <= ld; b += 4) {
+      v4d x = ld4(ri + b);
+      x -= g0 * ld4(r0 + b);
+      x -= g1 * ld4(r1 + b);
+      x -= g2 * ld4(r2 + b);
+      x -= g3 * ld4(r3 + b);
+      st4(ri + b, x);
+    }
+#endif
+    const v2d h0 = {f0, f0}, h1 = {f1, f1}, h2 = {f2, f2}, h3 = {f3, f3};
+    for (; b + 2 <= ld; b += 2) {
+      v2d x = ld2(ri + b);
+      x -= h0 * ld2(r0 + b);
+      x -= h1 * ld2(r1 + b);
+      x -= h2 * ld2(r2 + b);
+      x -= h3 * ld2(r3 + b);
+      st2(ri + b, x);
+    }
+    for (; b < ld; b++) {
+      double x = ri[b];
+      x -= f0 * r0[b];
+      x -= f1 * r1[b];
+      x -= f2 * r2[b];
+      x -= f3 * r3[b];
+      ri[b] = x;
+    }
+  }
+}
+
+/* Cholesky elimination of the first ncol pivots of the symmetric ld x ld
+ * M (upper triangle), carried through all ld columns (see above), then
+ * x = R⁻¹Y for the right-hand sides into X.  Pivots four at a time: the
+ * four rows eliminated among themselves, then the rows below less all
+ * four (update4); every element gets the updates of the plain one-pivot
+ * loop in the same order.  Returns 1 when a pivot is below 1e-4 of its
+ * column's squared norm. */
+static int cholesky_upper(size_t ncol, size_t ld, double *M, double *restrict X)
+{
+  double d0[TDS_RAD2D_MAXCOL];
+  for (size_t j = 0; j < ncol; j++)
+    d0[j] = M[j * ld + j];
+  for (size_t j0 = 0; j0 < ncol; j0 += 4) {
+    const size_t j1 = j0 + 4 <= ncol ? j0 + 4 : ncol; /* this panel's pivots j0..j1-1 */
+    for (size_t j = j0; j < j1; j++) {
+      double *rj = M + j * ld;
+      const double d = rj[j];
+      if (!(d > 1e-4 * d0[j]))
+        return 1;
+      const double r = sqrt(d), inv = 1.0 / r;
+      rj[j] = r;
+      for (size_t b = j + 1; b < ld; b++)
+        rj[b] *= inv;
+      const size_t last = j1 - j0 == 4 ? j1 : ld; /* a short last panel: plain */
+      for (size_t i = j + 1; i < last; i++)
+        row_update(i, ld, rj[i], rj, M + i * ld);
+    }
+    if (j1 - j0 == 4)
+      update4(j1, ld, M + j0 * ld, M + (j0 + 1) * ld, M + (j0 + 2) * ld, M + (j0 + 3) * ld, M);
+  }
+  /* x = R⁻¹ Y for the NRHS right-hand-side columns into X (ncol x 8, the
+   * eighth column 0), by columns of R: x_k, then every row above less
+   * R_jk x_k (the rows' chains of updates independent of one another) */
+  for (size_t j = 0; j < ncol; j++) {
+    memcpy(X + 8 * j, M + j * ld + ncol, NRHS * sizeof *X);
+    X[8 * j + 7] = 0;
+  }
+  for (size_t k = ncol; k-- > 0;) {
+    double *xk = X + 8 * k;
+    const double r = M[k * ld + k];
+#ifdef __AVX__
+    const v4d rr = {r, r, r, r}, x0 = ld4(xk) / rr, x1 = ld4(xk + 4) / rr;
+    st4(xk, x0), st4(xk + 4, x1);
+    for (size_t j = 0; j < k; j++) {
+      const double f = M[j * ld + k];
+      const v4d g = {f, f, f, f};
+      double *xj = X + 8 * j;
+      st4(xj, ld4(xj) - g * x0), st4(xj + 4, ld4(xj + 4) - g * x1);
+    }
+#else
+    const v2d rr = {r, r}, x0 = ld2(xk) / rr, x1 = ld2(xk + 2) / rr, x2 = ld2(xk + 4) / rr,
+              x3 = ld2(xk + 6) / rr;
+    st2(xk, x0), st2(xk + 2, x1), st2(xk + 4, x2), st2(xk + 6, x3);
+    for (size_t j = 0; j < k; j++) {
+      const double f = M[j * ld + k];
+      const v2d g = {f, f};
+      double *xj = X + 8 * j;
+      st2(xj, ld2(xj) - g * x0), st2(xj + 2, ld2(xj + 2) - g * x1);
+      st2(xj + 4, ld2(xj + 4) - g * x2), st2(xj + 6, ld2(xj + 6) - g * x3);
+    }
+#endif
+  }
+  return 0;
+}
+
+/* The modes' residual norms² from the residuals themselves (a difference
+ * of squared norms would lose digits when the fit is good): per row, the
+ * real residuals r_c = b_c - Σ_j a_j x_jc of the NRHS columns (the sums in
+ * j order, side by side; x_jc in the rows of X, ncol x 8), then
+ * |r_t - P0 (r_0 + i r_1) - P1 (r_2 + i r_3)|² summed over the rows. */
+static void residuals_ne(size_t n, size_t ncol, size_t ld, const double *aug, const double *X,
+                         const double complex P0[3], const double complex P1[3], double res2[3])
+{
+  double s[3] = {0, 0, 0};
+  for (size_t q = 0; q < n; q++) {
+    const double *row = aug + q * ld, *b = row + ncol;
+    double r[8];
+#ifdef __AVX__
+    v4d r03 = ld4(b), r47 = {b[4], b[5], b[6], 0};
+    for (size_t j = 0; j < ncol; j++) {
+      const v4d g = {row[j], row[j], row[j], row[j]};
+      r03 -= g * ld4(X + 8 * j), r47 -= g * ld4(X + 8 * j + 4);
+    }
+    st4(r, r03), st4(r + 4, r47);
+#else
+    v2d r01 = ld2(b), r23 = ld2(b + 2), r45 = ld2(b + 4), r67 = {b[6], 0};
+    for (size_t j = 0; j < ncol; j++) {
+      const v2d g = {row[j], row[j]};
+      const double *x = X + 8 * j;
+      r01 -= g * ld2(x), r23 -= g * ld2(x + 2), r45 -= g * ld2(x + 4), r67 -= g * ld2(x + 6);
+    }
+    st2(r, r01), st2(r + 2, r23), st2(r + 4, r45), st2(r + 6, r67);
+#endif
+    const double complex e0 = r[0] + I * r[1], e1 = r[2] + I * r[3];
+    for (int k = 0; k < 3; k++)
+      s[k] += norm2(r[4 + k] - P0[k] * e0 - P1[k] * e1);
+  }
+  for (int k = 0; k < 3; k++)
+    res2[k] = s[k];
+}
+
+/* The general route's solve by normal equations from w->aug (n x ld,
+ * ncol real columns, then the NRHS right-hand sides): the results of the
+ * QR route (P0, P1, pm, res2).  Returns 1 to fall back to the QR route
+ * (nothing else written then). */
+static int solve_general_ne(tds_rad2d_ws *w, size_t ncol, size_t ld, int hf, double complex P0[3],
+                            double complex P1[3], double complex (*pm)[TDS_RAD2D_MAXCOL],
+                            double res2[3])
+{
+  double *M = w->gm;
+  gram_upper(w->n_an, ld, w->aug, M);
+  /* the wave columns' squared norms before the elimination */
+  const double s00 = M[ncol * ld + ncol] + M[(ncol + 1) * ld + ncol + 1];
+  const double s11 = M[(ncol + 2) * ld + ncol + 2] + M[(ncol + 3) * ld + ncol + 3];
+  double *X = w->gx;
+  if (cholesky_upper(ncol, ld, M, X))
+    return 1;
+  /* S[a][b], a <= b: the residuals' inner products; 0..3 the real and
+   * imaginary parts of the source and dipole columns, 4..6 the modes */
+#define S(a, b) M[(ncol + (a)) * ld + ncol + (b)]
+  double complex p0[3] = {0, 0, 0}, p1[3] = {0, 0, 0};
+  if (!hf) {
+    /* e0 = r_0 + i r_1, e1 = r_2 + i r_3 (gram_schmidt's vectors) */
+    const double h00 = S(0, 0) + S(1, 1), h11 = S(2, 2) + S(3, 3);
+    if (!(h00 > 1e-6 * s00) || !(h11 > 1e-6 * s11))
+      return 1;
+    const double n0 = sqrt(h00);
+    const double complex c = ((S(0, 2) + S(1, 3)) + I * (S(0, 3) - S(1, 2))) / n0; /* e0ᴴe1/n0 */
+    const double n1sq = h11 - norm2(c);
+    if (!(n1sq > 1e-6 * h11))
+      return 1;
+    const double n1 = sqrt(n1sq);
+    for (int k = 0; k < 3; k++) {
+      const int t = 4 + k;
+      const double complex b0 = (S(0, t) - I * S(1, t)) / n0; /* e0ᴴt/n0 */
+      const double complex b1 = ((S(2, t) - I * S(3, t)) - conj(c) * b0) / n1;
+      p1[k] = b1 / n1;
+      p0[k] = (b0 - c * p1[k]) / n0;
+    }
+  }
+#undef S
+  for (int k = 0; k < 3; k++) {
+    P0[k] = p0[k], P1[k] = p1[k];
+    for (size_t j = 0; j < ncol; j++) {
+      const double *x = X + 8 * j;
+      pm[k][j] = x[4 + k] - p0[k] * (x[0] + I * x[1]) - p1[k] * (x[2] + I * x[3]);
+    }
+  }
+  residuals_ne(w->n_an, ncol, ld, w->aug, X, P0, P1, res2);
+  return 0;
 }
 
 /* build's sums tr_i += Σ_j j c_j Re q_{mb+j+2i}, ti the same with Im, for
@@ -1316,6 +1621,7 @@ int tds_rad2d_solve(tds_rad2d_ws *w, const tds_mapping *m, double omega,
   double complex P0[3] = {0, 0, 0}, P1[3] = {0, 0, 0};
   double res2[3] = {0, 0, 0}, rhs2[3];
   double complex pm[3][TDS_RAD2D_MAXCOL]; /* multipole + constant coefficients per mode */
+  int route = TDS_RAD2D_ROUTE_SPLIT;
   if (sym) {
     y_s = 0;
     build(w, m, hf, k, n_mp, 0.0, 0.0, zc, n / 2, par);
@@ -1339,9 +1645,14 @@ int tds_rad2d_solve(tds_rad2d_ws *w, const tds_mapping *m, double omega,
   }
 
   if (p->method == TDS_RAD2D_ZGELS && !hf) {
+    route = TDS_RAD2D_ROUTE_ZGELS;
     if ((st = solve_zgels(w, ncol, P0, P1, pm, res2, err)))
       return st;
   } else {
+    route = TDS_RAD2D_ROUTE_NE;
+    if (!w->general_qr && !solve_general_ne(w, ncol, ld, hf, P0, P1, pm, res2))
+      goto forces;
+    route = TDS_RAD2D_ROUTE_QR;
     if ((st = householder_lstsq(n, ncol, ld, w->aug, w->av, w->tv, err)))
       return st;
     if (!hf) {
@@ -1471,6 +1782,7 @@ forces:
   r->yc = yc;
   r->zc = zc;
   r->n_mp = n_mp;
+  r->route = route;
   r->n = n;
   r->theta = w->theta;
   r->weight = w->wq;

@@ -80,9 +80,10 @@
  * Gauss–Legendre angles θ_q on (-π/2, π/2), weighted by √w_q (the L2
  * norm of the residual in θ).  The multipole and constant columns are
  * real, so the complex problem is solved exactly as: one real
- * factorisation (LAPACK dgels via linalg.h) for all right-hand sides
- * (3 modes + the 4 real parts of the source and dipole columns), then a
- * 2-column complex least squares on the residuals (Gram–Schmidt).  The
+ * factorisation for all right-hand sides (3 modes + the 4 real parts of
+ * the source and dipole columns: Householder QR, or on an asymmetric
+ * section the normal equations by Cholesky), then a 2-column complex
+ * least squares on the residuals.  The
  * same solution as zgels on the full complex matrix (method
  * TDS_RAD2D_ZGELS, kept as a reference route; the tests compare them).
  * A symmetric map (even c_k all 0) on an even number of angles takes a
@@ -150,6 +151,7 @@
 #define tds_rad2d_solve tds_rad2d_solve_avx2
 #define tds_rad2d_source tds_rad2d_source_avx2
 #define tds_rad2d_ws_free tds_rad2d_ws_free_avx2
+#define tds_rad2d_ws_general_qr tds_rad2d_ws_general_qr_avx2
 #define tds_rad2d_ws_nan tds_rad2d_ws_nan_avx2
 #define tds_rad2d_ws_new tds_rad2d_ws_new_avx2
 #define tds_rad2d_ws_nmp tds_rad2d_ws_nmp_avx2
@@ -199,6 +201,11 @@ size_t tds_rad2d_ws_nan(const tds_rad2d_ws *w);
  * before (the time domain's threads share workspaces between sections).
  * Default on. */
 void tds_rad2d_ws_sweep(tds_rad2d_ws *w, int on);
+/* An asymmetric map (the general route) is solved by normal equations
+ * (same solution to ~1e-13, see radiation2d.c), by the Householder QR
+ * when they are not well enough conditioned.  on = 1 takes the QR always
+ * (the reference in the tests).  Default off. */
+void tds_rad2d_ws_general_qr(tds_rad2d_ws *w, int on);
 size_t tds_rad2d_ws_nmp(const tds_rad2d_ws *w);
 
 typedef struct {
@@ -217,6 +224,7 @@ typedef struct {
   double beam;            /* distance between the waterline ends of the map, m */
   double rho, g, yc, zc;  /* as used */
   size_t n_mp;            /* pairs used */
+  int route;              /* how it was solved: TDS_RAD2D_ROUTE_* */
   /* The contour at the quadrature angles (pointers into the workspace:
    * valid until its next solve).  ∫ f dθ over [-π/2, π/2] ≈ Σ weight[q] f(θ_q). */
   size_t n;
@@ -224,6 +232,17 @@ typedef struct {
   const double *y, *z, *dy, *dz;    /* m: point, dy/dθ, dz/dθ */
   const double complex *phi[3];     /* Φ_k(θ_q) per unit velocity, roll about (yc, zc) */
 } tds_rad2d_result;
+
+/* The routes of a solve (tds_rad2d_result.route): a symmetric map split
+ * by parity (QR per block, or normal equations in a sweep); the general
+ * route by normal equations, or by Householder QR (their fallback, or
+ * tds_rad2d_ws_general_qr); LAPACK's zgels (TDS_RAD2D_ZGELS). */
+enum {
+  TDS_RAD2D_ROUTE_SPLIT = 1,
+  TDS_RAD2D_ROUTE_NE = 2,
+  TDS_RAD2D_ROUTE_QR = 3,
+  TDS_RAD2D_ROUTE_ZGELS = 4
+};
 
 /* Solve at ω (rad/s, > 0, or INFINITY for the high-frequency limit) for
  * the mapping m.  Allocates nothing.  TDS_EINVAL for ω <= 0 or NaN, bad

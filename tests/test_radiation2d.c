@@ -641,6 +641,87 @@ static void test_energy_symmetry(tds_rad2d_ws *w)
     tds_rad2d_ws_free(wf);
   }
 
+  /* The general (asymmetric) route solves by normal equations
+   * (radiation2d.c, solve_general_ne); against the Householder QR of the
+   * same problem (tds_rad2d_ws_general_qr): heeled map, 60 random
+   * asymmetric conformal maps (Σ k|c_k| up to 0.95), three frequencies
+   * and the infinite one, roll centre off the centreplane, two workspace
+   * sizes.  cond(A) of these problems is at most ~30 (heeled Series 60
+   * sections 0-60 deg, N_mp 8-32, measured with LAPACK's SVD), so the
+   * normal equations cost ~cond² ε: 1e-12 of max|A|, |B|, |Φ|, |C| is the
+   * bound (seen 1.5e-13).  resid (from a difference of squared norms, or
+   * summed from the residual when that is small): 1e-6 relative, or 1e-8
+   * absolute for a fit exact to rounding (seen 1.1e-9 relative on Series 60
+   * sections). */
+  {
+    double dne = 0, dres = 0;
+    int nroute = 0, nsolve = 0;
+    unsigned long long seed = 12345;
+    for (int sz = 0; sz < 2; sz++) {
+      tds_rad2d_ws *wn = sz ? tds_rad2d_ws_new(16, 56) : tds_rad2d_ws_new(0, 0);
+      tds_rad2d_ws *wq = sz ? tds_rad2d_ws_new(16, 56) : tds_rad2d_ws_new(0, 0);
+      tds_rad2d_ws_general_qr(wq, 1);
+      tds_rad2d_params pc = p;
+      pc.yc = 0.03, pc.zc = -0.05;
+      for (int i = 0; i <= 30; i++) {
+        tds_mapping mm = heeled();
+        if (i > 0) { /* a random asymmetric map */
+          double c[12], s = 0;
+          for (int k = 0; k < 12; k++) {
+            seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+            c[k] = (double)(seed >> 11) / 9007199254740992.0 - 0.5;
+            s += (k ? k : 1) * fabs(c[k]);
+          }
+          for (int k = 0; k < 12; k++)
+            c[k] *= (0.3 + 0.65 * (i % 7) / 6.0) / s;
+          mm = map_new(2.0 + 0.1 * i, 1 + (size_t)(i % 12), c);
+        }
+        const double om4[4] = {0.5, 1.3, 3.1, INFINITY};
+        for (int j = 0; j < 4; j++) {
+          tds_rad2d_result ra, rb;
+          if (solve(wn, &mm, om4[j], &pc, &ra) || solve(wq, &mm, om4[j], &pc, &rb)) {
+            dne = INFINITY;
+            continue;
+          }
+          nsolve++;
+          nroute += ra.route == TDS_RAD2D_ROUTE_NE && rb.route == TDS_RAD2D_ROUTE_QR;
+          double amax = maxabs9(rb.A), bmax = maxabs9(rb.B), pmax = 0, cmax = 0;
+          for (int q = 0; q < 9; q++) {
+            dne = fmax(dne, fabs(ra.A[q] - rb.A[q]) / amax);
+            if (bmax > 0)
+              dne = fmax(dne, fabs(ra.B[q] - rb.B[q]) / bmax);
+          }
+          for (int k = 0; k < 3; k++) {
+            for (size_t q = 0; q < rb.n; q++)
+              pmax = fmax(pmax, cabs(rb.phi[k][q]));
+            for (int s2 = 0; s2 < 2; s2++)
+              cmax = fmax(cmax, cabs(rb.farfield[s2][k]));
+          }
+          for (int k = 0; k < 3; k++) {
+            for (size_t q = 0; q < rb.n; q++)
+              dne = fmax(dne, cabs(ra.phi[k][q] - rb.phi[k][q]) / pmax);
+            for (int s2 = 0; s2 < 2 && cmax > 0; s2++)
+              dne = fmax(dne, cabs(ra.farfield[s2][k] - rb.farfield[s2][k]) / cmax);
+            dres = fmax(dres, fabs(ra.resid[k] - rb.resid[k]) / (rb.resid[k] + 1e-8));
+          }
+        }
+      }
+      tds_rad2d_ws_free(wn);
+      tds_rad2d_ws_free(wq);
+    }
+    check_true("rad2d-route-130", dne < 1e-12 && dres < 1e-6 && nroute == nsolve && nsolve == 248,
+               "asymmetric maps: normal equations == Householder QR (%d of %d solves by those "
+               "routes): A, B, Φ, C %.1e, resid %.1e relative", nroute, nsolve, dne, dres);
+    tds_rad2d_result rs, rz;
+    tds_rad2d_params pzg = p;
+    pzg.method = TDS_RAD2D_ZGELS;
+    solve(w, &lm, 1.1, &p, &rs);
+    solve(w, &hm, 1.1, &pzg, &rz);
+    check_true("rad2d-route-140", rs.route == TDS_RAD2D_ROUTE_SPLIT && rz.route == TDS_RAD2D_ROUTE_ZGELS,
+               "route reported: symmetric map %d (split %d), zgels %d (%d)", rs.route,
+               TDS_RAD2D_ROUTE_SPLIT, rz.route, TDS_RAD2D_ROUTE_ZGELS);
+  }
+
   /* the multipole cache (same map, new frequency) never leaks into another
    * map: heeled, Lewis, a perturbed heeled map, heeled again -> identical */
   {
@@ -1046,14 +1127,16 @@ static void test_isa(void)
   const tds_mapping maps[4] = {semicircle(2.5), lewis(4.0, 0.18, -0.06), heeled(), square(1.0)};
   const double oms[5] = {0.4, 0.9, 1.6, 2.6, INFINITY};
   size_t nsolve = 0, ndiff = 0;
-  for (int sz = 0; sz < 2; sz++) {
-    tds_rad2d_ws *wb = sz ? tds_rad2d_ws_new(16, 56) : tds_rad2d_ws_new(0, 0);
-    tds_rad2d_ws *wa = sz ? tds_rad2d_ws_new(16, 56) : tds_rad2d_ws_new(0, 0);
+  for (int sz = 0; sz < 3; sz++) { /* default and larger workspace; the QR general route */
+    tds_rad2d_ws *wb = sz == 1 ? tds_rad2d_ws_new(16, 56) : tds_rad2d_ws_new(0, 0);
+    tds_rad2d_ws *wa = sz == 1 ? tds_rad2d_ws_new(16, 56) : tds_rad2d_ws_new(0, 0);
     if (!wa || !wb) {
       check_true("rad2d-isa-100", 0, "workspaces");
       tds_rad2d_ws_free(wa), tds_rad2d_ws_free(wb);
       return;
     }
+    tds_rad2d_ws_general_qr(wa, sz == 2);
+    tds_rad2d_ws_general_qr(wb, sz == 2);
     tds_rad2d_params p;
     tds_rad2d_params_default(&p);
     p.yc = 0.1, p.zc = -0.3;
@@ -1079,7 +1162,7 @@ static void test_isa(void)
       }
     tds_rad2d_ws_free(wa), tds_rad2d_ws_free(wb);
   }
-  check_true("rad2d-isa-100", ndiff == 0 && nsolve == 40,
+  check_true("rad2d-isa-100", ndiff == 0 && nsolve == 60,
              "AVX2 solve == baseline solve bit for bit (A, B, far field, resid, potentials): "
              "%zu of %zu differ", ndiff, nsolve);
 }
