@@ -58,6 +58,7 @@ struct tds_rad2d_ws {
   double *pr, *pi;               /* n_an * np: σ_q^{-n} (real, imaginary) at the fixed
                                   angles, tabulated once (the map's building blocks: no
                                   power recurrence per solve) */
+  double *qar, *qai;             /* n_an * np: σ_q^{-n}/n, all n (both parities' sums at once) */
   double *qer, *qei, *qor, *qoi; /* n_an * nph: σ_q^{-n}/n at even n = 2l and odd
                                   n = 2l + 1, contiguous in l (a parity's sums) */
   size_t nph;
@@ -162,6 +163,8 @@ tds_rad2d_ws *tds_rad2d_ws_new(size_t n_mp, size_t n_an)
   w->pr = malloc(n_an * w->np * sizeof *w->pr);
   w->pi = malloc(n_an * w->np * sizeof *w->pi);
   w->nph = w->np / 2 + 1;
+  w->qar = malloc(n_an * w->np * sizeof *w->qar);
+  w->qai = malloc(n_an * w->np * sizeof *w->qai);
   w->qer = malloc(n_an * w->nph * sizeof *w->qer);
   w->qei = malloc(n_an * w->nph * sizeof *w->qei);
   w->qor = malloc(n_an * w->nph * sizeof *w->qor);
@@ -173,7 +176,7 @@ tds_rad2d_ws *tds_rad2d_ws_new(size_t n_mp, size_t n_an)
   w->fdz = malloc(n_an * sizeof *w->fdz);
   if (!w->theta || !w->wq || !w->sw || !w->sth || !w->cth || !w->y || !w->z || !w->dy || !w->dz || !w->phi ||
       !w->phi01 || !w->phim || !w->aug || !w->gm || !w->gx || !w->av || !w->tv || !w->sym || !w->mc || !w->ne || !w->e0 || !w->e1 || !w->za || !w->zb ||
-      !w->pr || !w->pi || !w->qer || !w->qei || !w->qor || !w->qoi || !w->inv || !w->fy || !w->fz || !w->fdy || !w->fdz) {
+      !w->pr || !w->pi || !w->qar || !w->qai || !w->qer || !w->qei || !w->qor || !w->qoi || !w->inv || !w->fy || !w->fz || !w->fdy || !w->fdz) {
     tds_rad2d_ws_free(w);
     return NULL;
   }
@@ -194,13 +197,15 @@ tds_rad2d_ws *tds_rad2d_ws_new(size_t n_mp, size_t n_an)
     double *orr = w->qor + q * w->nph, *oi = w->qoi + q * w->nph;
     memset(er, 0, w->nph * sizeof *er), memset(ei, 0, w->nph * sizeof *ei);
     memset(orr, 0, w->nph * sizeof *orr), memset(oi, 0, w->nph * sizeof *oi);
+    double *ar = w->qar + q * w->np, *ai = w->qai + q * w->np;
+    ar[0] = ai[0] = 0;
     pr[0] = 1, pi[0] = 0; /* (σ^0/0 is taken as 0) */
     for (size_t j = 1; j < w->np; j++) {
       pr[j] = pr[j - 1] * cr - pi[j - 1] * ci;
       pi[j] = pr[j - 1] * ci + pi[j - 1] * cr;
       double *qr = j % 2 ? orr : er, *qi = j % 2 ? oi : ei;
-      qr[j / 2] = pr[j] * w->inv[j];
-      qi[j / 2] = pi[j] * w->inv[j];
+      qr[j / 2] = ar[j] = pr[j] * w->inv[j];
+      qi[j / 2] = ai[j] = pi[j] * w->inv[j];
     }
   }
   return w;
@@ -236,6 +241,8 @@ void tds_rad2d_ws_free(tds_rad2d_ws *w)
   free(w->zb);
   free(w->pr);
   free(w->pi);
+  free(w->qar);
+  free(w->qai);
   free(w->qer);
   free(w->qei);
   free(w->qor);
@@ -1058,6 +1065,30 @@ static void table12(const double *c, size_t nc, size_t mb, const double *er, con
     tr[i] = ar[i], ti[i] = ai[i];
 }
 
+#ifdef __AVX__
+/* g_m for m = 2..25, both parities (n_mp = 12, an asymmetric map), in one
+ * pass along the contiguous q_n = σ^{-n}/n (qr, qi) into gr, gi[m - 2]:
+ * per m the same products added in the same order as table12's. */
+static void table24(const double *c, size_t nc, const double *qr, const double *qi,
+                    double *restrict gr, double *restrict gi)
+{
+  v4d ar[6], ai[6];
+  for (int i = 0; i < 6; i++) /* -q_{m-1} */
+    ar[i] = -ld4(qr + 1 + 4 * i), ai[i] = -ld4(qi + 1 + 4 * i);
+  for (size_t j = 1; j < nc; j++) {
+    const double bj = (double)j * c[j];
+    if (bj == 0)
+      continue;
+    const v4d b = {bj, bj, bj, bj};
+    const double *sr = qr + 2 + j, *si = qi + 2 + j; /* q_{m+j} from m = 2 */
+    for (int i = 0; i < 6; i++)
+      ar[i] += b * ld4(sr + 4 * i), ai[i] += b * ld4(si + 4 * i);
+  }
+  for (int i = 0; i < 6; i++)
+    st4(gr + 4 * i, ar[i]), st4(gi + 4 * i, ai[i]);
+}
+#endif
+
 /* Fill the augmented matrix w->aug (n x ld, ld = ncol + NRHS): weighted
  * stream functions of the multipoles m = 2..M, the constant, then the
  * right-hand sides (Im parts of the source and dipole, then the modes);
@@ -1093,6 +1124,14 @@ static void build(tds_rad2d_ws *w, const tds_mapping *m, int hf, double k, size_
       const size_t ph = w->nph;
       const double *er = w->qer + q * ph, *ei = w->qei + q * ph;
       const double *orr = w->qor + q * ph, *oi = w->qoi + q * ph;
+#ifdef __AVX__
+      if (par == 3 && n_mp == 12) {
+        table24(m->c, nc, w->qar + q * w->np, w->qai + q * w->np, gr, gi);
+        memcpy(c4, pr + 2, nm * sizeof *c4);
+        memcpy(c4 + nm, pi + 2, nm * sizeof *c4);
+        continue;
+      }
+#endif
       for (int pp = 0; pp < 2; pp++) {
         if (!(par & (1 << pp)))
           continue;
