@@ -234,6 +234,8 @@ struct tds_meshclip_bands {
   double *cone;           /* 5 per ring half: e_min y z, e_max y z, 1 / shortest edge */
   int use_cones;          /* tds_meshclip_bands_set_cones */
   double scale;           /* max |x| over the mesh */
+  double *sx, *sy, *sz;   /* the ring vertices' coordinates, one array each (the
+                           * depth pass runs along them in vectors) */
 };
 
 /* The edge cone of ring half (r, h): 1 and c[0..4] set, or 0. */
@@ -335,14 +337,19 @@ tds_meshclip_bands *tds_meshclip_bands_new(const double *xyz, size_t nvert, cons
   b->cum = malloc(nbt * NB * sizeof *b->cum);
   b->cone_ok = calloc(2 * nring, 1);
   b->cone = calloc(10 * nring, sizeof *b->cone);
-  if (!b->cum || !b->cone_ok || !b->cone) {
+  b->sx = malloc(nring * ng * sizeof *b->sx);
+  b->sy = malloc(nring * ng * sizeof *b->sy);
+  b->sz = malloc(nring * ng * sizeof *b->sz);
+  if (!b->cum || !b->cone_ok || !b->cone || !b->sx || !b->sy || !b->sz) {
     tds_meshclip_bands_free(b);
     return NULL;
   }
+  for (size_t v = 0; v < nring * ng; v++)
+    b->sx[v] = xyz[3 * v], b->sy[v] = xyz[3 * v + 1], b->sz[v] = xyz[3 * v + 2];
   for (size_t v = 0; v < nvert; v++)
     for (int d = 0; d < 3; d++)
       b->scale = fmax(b->scale, fabs(xyz[3 * v + d]));
-  b->use_cones = 1;
+  b->use_cones = 0; /* the vector pass is faster (see meshclip.h) */
   if (ng % 2 == 0 && ng >= 6)
     for (size_t r = 1; r + 1 < nring; r++) /* the end rings carry the caps: evaluated whole */
       for (size_t h = 0; h < 2; h++)
@@ -374,6 +381,9 @@ void tds_meshclip_bands_free(tds_meshclip_bands *b)
   free(b->cum);
   free(b->cone_ok);
   free(b->cone);
+  free(b->sx);
+  free(b->sy);
+  free(b->sz);
   free(b);
 }
 
@@ -449,6 +459,25 @@ static void add_twice(const wetsum *fh, const tds_meshclip_result *rh, wetsum *f
   r->ncut += 2 * rh->ncut;
 }
 
+/* Depths d = n·x - c and wet flags d > 0 of ring vertices v0 .. v0+n-1,
+ * the arithmetic of DEPTH below, along the coordinate arrays (vectors). */
+static void depths(const tds_meshclip_bands *b, size_t v0, size_t n, double n0, double n1,
+                   double n2, double c, double *restrict dist, unsigned char *restrict wf)
+{
+  const double *restrict x = b->sx + v0, *restrict y = b->sy + v0, *restrict z = b->sz + v0;
+  unsigned char *restrict f = wf + v0;
+  if (!dist) { /* the flags only */
+    for (size_t i = 0; i < n; i++)
+      f[i] = n0 * x[i] + n1 * y[i] + n2 * z[i] - c > 0;
+    return;
+  }
+  double *restrict d = dist + v0;
+  for (size_t i = 0; i < n; i++)
+    d[i] = n0 * x[i] + n1 * y[i] + n2 * z[i] - c;
+  for (size_t i = 0; i < n; i++)
+    f[i] = d[i] > 0;
+}
+
 void tds_meshclip_banded(const tds_meshclip_bands *b, const double *xyz, size_t nvert,
                          const int *tri, const double *pre, size_t ntri,
                          const tds_meshclip_plane *pl, tds_meshclip_result *r)
@@ -514,16 +543,17 @@ void tds_meshclip_banded(const tds_meshclip_bands *b, const double *xyz, size_t 
         r->nbisect++;
         continue;
       }
-      for (size_t v = k0; v < k0 + len; v++) {
-        double d = DEPTH(v);
-        dist[v] = d;
-        wf[v] = d > 0;
-        if (half) {
+      /* interior rings: the flags only (banded_cut finds the depths of the
+       * quads it clips); the end rings' depths serve the caps too */
+      const int end = ri == 0 || ri + 1 == b->nring;
+      depths(b, k0, len, n0, n1, n2, c, end ? dist : NULL, wf);
+      if (half) /* vertex r0 + ng - 1 - k mirrors k */
+        for (size_t v = k0; v < k0 + len; v++) {
           size_t u = r0 + ng - 1 - (v - r0);
-          dist[u] = d;
-          wf[u] = d > 0;
+          if (end)
+            dist[u] = dist[v];
+          wf[u] = wf[v];
         }
-      }
     }
   for (size_t v = nrv; v < nvert; v++) {
     dist[v] = DEPTH(v);

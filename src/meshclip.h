@@ -83,7 +83,11 @@ int tds_meshclip_mirrored(const double *xyz, const int *tri, size_t nring, size_
  * instead of one per vertex) and only the clipped quads' depths are
  * formed.  The flags are those of the vertex-by-vertex pass (the depths
  * differ by more than their rounding), so the results are the same bit
- * for bit.  On by default; off (0) for comparisons. */
+ * for bit.  Off by default: the vertex-by-vertex pass runs in vectors
+ * along per-coordinate copies of the ring vertices (flags only, on the
+ * interior rings) and was measured 12-18 % faster over the whole clip at
+ * heel 20 and roll/pitch/yaw, 12 % upright; bisection wins only for
+ * pitch and yaw without roll (App. A's 20/20: 6 %).  on = 1 bisects. */
 void tds_meshclip_bands_set_cones(tds_meshclip_bands *b, int on);
 void tds_meshclip_banded(const tds_meshclip_bands *b, const double *xyz, size_t nvert,
                          const int *tri, const double *pre, size_t ntri,
