@@ -684,6 +684,19 @@ static inline void steady_yz(const tds_frame *f, const double xb[3], double *y, 
   *z = r[6] * xb[0] + r[7] * xb[1] + r[8] * xb[2] + f->t[2];
 }
 
+/* Section coordinates (4.4) of ring vertices v0 .. v0+n-1 into p:
+ * steady_yz's arithmetic, less h_g, along the coordinate arrays. */
+static void ring_points(const tds_wetted_ws *w, size_t v0, size_t n, tds_pt *restrict p)
+{
+  const double r3 = w->f.r[3], r4 = w->f.r[4], r5 = w->f.r[5], t1 = w->f.t[1];
+  const double r6 = w->f.r[6], r7 = w->f.r[7], r8 = w->f.r[8], t2 = w->f.t[2], hg = w->h_g;
+  const double *restrict X = w->rx + v0, *restrict Y = w->ry + v0, *restrict Z = w->rz + v0;
+  for (size_t k = 0; k < n; k++) {
+    p[k].y = r3 * X[k] + r4 * Y[k] + r5 * Z[k] + t1;
+    p[k].z = (r6 * X[k] + r7 * Y[k] + r8 * Z[k] + t2) - hg;
+  }
+}
+
 static void new_attitude(tds_wetted_ws *w, const double xi[6])
 {
   tds_attitude_frame(xi, &w->f);
@@ -831,13 +844,9 @@ static int ring_loop(tds_wetted_ws *w, size_t r)
   if (m > w->lcap && loop_reserve(w, m) != TDS_OK)
     return TDS_ENOMEM;
   size_t base = (r + 1 < w->nring ? r : r - 1) * ng;
-  for (size_t k = 0; k < ng; k++) {
-    double ys, zs;
-    steady_yz(&w->f, &w->xyz[3 * (r * ng + k)], &ys, &zs); /* (4.4) */
-    w->lp[k].y = ys;
-    w->lp[k].z = zs - w->h_g;
+  ring_points(w, r * ng, ng, w->lp);
+  for (size_t k = 0; k < ng; k++)
     w->lt[k] = k == 0 ? w->ttype[2 * (base + ng - 1)] : w->ttype[2 * (base + k - 1)];
-  }
   set_one_loop(w, m);
   return TDS_OK;
 }
@@ -1642,10 +1651,7 @@ static int mirror_ring_arc(tds_wetted_ws *w, size_t r, double zs)
   if (nw > w->lcap && loop_reserve(w, nw) != TDS_OK)
     return -1;
   tds_pt *H = w->lp;
-  for (size_t k = 0; k < nw; k++) {
-    steady_yz(&w->f, &w->xyz[3 * (r * ng + k)], &H[k].y, &H[k].z); /* (4.4) */
-    H[k].z -= w->h_g;
-  }
+  ring_points(w, r * ng, nw, H);
   return mirror_wet(w, H, nw, zs);
 }
 
