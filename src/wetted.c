@@ -1101,13 +1101,13 @@ static int cut_loops(tds_wetted_ws *w, double c, int tie, int *shortcut)
   w->ls[0] = 0;
   long band = find_band(w, c, tie);
   if (band >= 0) {
-    ensure_D(w, (size_t)band + 1); /* group r+1 = band r (rings r and r+1) */
     *shortcut = 1;
     long r = ring_in_plane(w, band, c);
     if (r >= 0) { /* (the walk interpolates a hair off the vertices: to rounding) */
       *shortcut = 4;
-      return ring_loop(w, (size_t)r);
+      return ring_loop(w, (size_t)r); /* (no depths needed) */
     }
+    ensure_D(w, (size_t)band + 1); /* group r+1 = band r (rings r and r+1) */
     return band_loop(w, (size_t)band, c);
   }
   size_t gfirst, glast, nbox, nc = classify(w, c, tie, &gfirst, &glast, &nbox);
