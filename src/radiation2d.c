@@ -79,6 +79,7 @@ void tds_rad2d_params_default(tds_rad2d_params *p)
   p->zc = 0;
   p->method = TDS_RAD2D_FAST;
   p->modes = 0;
+  p->no_resid = 0;
 }
 
 /* Gauss–Legendre nodes and weights on [-1, 1] (Newton on P_n). */
@@ -995,9 +996,9 @@ static void residuals_ne(size_t n, size_t ncol, size_t ld, const double *aug, co
  * ncol real columns, then the NRHS right-hand sides): the results of the
  * QR route (P0, P1, pm, res2).  Returns 1 to fall back to the QR route
  * (nothing else written then). */
-static int solve_general_ne(tds_rad2d_ws *w, size_t ncol, size_t ld, int hf, double complex P0[3],
-                            double complex P1[3], double complex (*pm)[TDS_RAD2D_MAXCOL],
-                            double res2[3])
+static int solve_general_ne(tds_rad2d_ws *w, size_t ncol, size_t ld, int hf, int resid,
+                            double complex P0[3], double complex P1[3],
+                            double complex (*pm)[TDS_RAD2D_MAXCOL], double res2[3])
 {
   double *M = w->gm;
   gram_upper(w->n_an, ld, w->aug, M);
@@ -1038,7 +1039,10 @@ static int solve_general_ne(tds_rad2d_ws *w, size_t ncol, size_t ld, int hf, dou
       pm[k][j] = x[4 + k] - p0[k] * (x[0] + I * x[1]) - p1[k] * (x[2] + I * x[3]);
     }
   }
-  residuals_ne(w->n_an, ncol, ld, w->aug, X, P0, P1, res2);
+  if (resid)
+    residuals_ne(w->n_an, ncol, ld, w->aug, X, P0, P1, res2);
+  else
+    res2[0] = res2[1] = res2[2] = 0;
   return 0;
 }
 
@@ -1658,7 +1662,7 @@ int tds_rad2d_solve(tds_rad2d_ws *w, const tds_mapping *m, double omega,
     memcpy(w->ct_c, m->c, m->nc * sizeof *m->c);
   }
   double complex P0[3] = {0, 0, 0}, P1[3] = {0, 0, 0};
-  double res2[3] = {0, 0, 0}, rhs2[3];
+  double res2[3] = {0, 0, 0}, rhs2[3] = {0, 0, 0};
   double complex pm[3][TDS_RAD2D_MAXCOL]; /* multipole + constant coefficients per mode */
   int route = TDS_RAD2D_ROUTE_SPLIT;
   if (sym) {
@@ -1672,7 +1676,7 @@ int tds_rad2d_solve(tds_rad2d_ws *w, const tds_mapping *m, double omega,
   build(w, m, hf, k, n_mp, y_s, yc, zc, 0, par);
 
   /* Spread of each right-hand side about its mean (for resid). */
-  for (int kk = 0; kk < 3; kk++) {
+  for (int kk = 0; kk < 3 && !p->no_resid; kk++) {
     double s1 = 0, s2 = 0, sw2 = 0;
     for (size_t q = 0; q < n; q++) {
       double t = w->aug[q * ld + ncol + 4 + kk];
@@ -1689,7 +1693,7 @@ int tds_rad2d_solve(tds_rad2d_ws *w, const tds_mapping *m, double omega,
       return st;
   } else {
     route = TDS_RAD2D_ROUTE_NE;
-    if (!w->general_qr && !solve_general_ne(w, ncol, ld, hf, P0, P1, pm, res2))
+    if (!w->general_qr && !solve_general_ne(w, ncol, ld, hf, !p->no_resid, P0, P1, pm, res2))
       goto forces;
     route = TDS_RAD2D_ROUTE_QR;
     if ((st = householder_lstsq(n, ncol, ld, w->aug, w->av, w->tv, err)))
@@ -1812,7 +1816,9 @@ forces:
       r->wave_amp[0][kk] = k * cabs(r->farfield[0][kk]);
       r->wave_amp[1][kk] = k * cabs(r->farfield[1][kk]);
     }
-    r->resid[kk] = rhs2[kk] > 1e-30 * (a * a) ? sqrt(res2[kk] / rhs2[kk]) : sqrt(res2[kk]) / a;
+    r->resid[kk] = p->no_resid            ? -1
+                   : rhs2[kk] > 1e-30 * (a * a) ? sqrt(res2[kk] / rhs2[kk])
+                                                : sqrt(res2[kk]) / a;
   }
   r->y_src = y_s;
   r->beam = beam;

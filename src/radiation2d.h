@@ -181,6 +181,9 @@ typedef struct {
                      block of modes not wanted is then not solved: their rows and
                      columns of A and B, potentials and far field come back 0 (an
                      asymmetric section solves all three in one system anyway) */
+  int no_resid;   /* 1: the fit diagnostic resid is not wanted (reported as -1): an
+                     asymmetric section's solve then skips the pass that forms it
+                     (the time domain's sections); default 0 */
 } tds_rad2d_params;
 
 enum { TDS_RAD2D_SWAY = 1, TDS_RAD2D_HEAVE = 2, TDS_RAD2D_ROLL = 4 };
@@ -218,7 +221,8 @@ typedef struct {
   double complex farfield[2][3];
   double wave_amp[2][3];  /* Ā = (ω²/g)|C|: wave amplitude per unit motion amplitude */
   double resid[3];        /* RMS residual of the stream-function fit / RMS of its RHS
-                             (roll: of roll about (0, z_c) on the symmetric route) */
+                             (roll: of roll about (0, z_c) on the symmetric route);
+                             -1 with params.no_resid */
   double asym;            /* max |A_jk - A_kj| / max |A|, same for B (larger) */
   double y_src;           /* y of the source and dipole (middle of the waterline), m */
   double beam;            /* distance between the waterline ends of the map, m */

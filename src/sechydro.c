@@ -91,6 +91,7 @@ int tds_sechydro_eval(tds_rad2d_ws *rws, double complex *phi, const tds_mapping 
   tds_rad2d_params_default(&rp);
   rp.rho = o->rho;
   rp.g = o->g;
+  rp.no_resid = 1; /* (the fit diagnostic is not used here) */
   /* a turned contour mixes sway and heave back into the global frame: all */
   rp.modes = in->alpha != 0 ? 0 : o->modes;
   /* roll centre in the local frame */

@@ -100,6 +100,7 @@ static int rooms(tds_hull *h, tds_td_opts o, double w0, double we, double U, dou
   tds_rad2d_ws_sweep(rw, 0);
   tds_rad2d_params rp, rh;
   tds_rad2d_params_default(&rp);
+  rp.no_resid = 1; /* as the time domain solves (sechydro.c) */
   rh = rp;
   rh.modes = TDS_RAD2D_HEAVE;
   size_t ns = tds_hull_nsections(h);

@@ -717,6 +717,31 @@ static void test_energy_symmetry(tds_rad2d_ws *w)
     pzg.method = TDS_RAD2D_ZGELS;
     solve(w, &lm, 1.1, &p, &rs);
     solve(w, &hm, 1.1, &pzg, &rz);
+    /* no_resid (the time domain's sections): the same solution bit for
+     * bit, resid -1 */
+    int same_nr = 1;
+    for (int i = 0; i < 2; i++) {
+      tds_rad2d_params pn = p;
+      pn.no_resid = 1;
+      tds_rad2d_result ra, rb;
+      const tds_mapping *mp = i ? &hm : &lm;
+      solve(w, mp, 1.1, &p, &ra);
+      solve(w, mp, 1.1, &pn, &rb);
+      same_nr &= memcmp(ra.A, rb.A, sizeof ra.A) == 0 && memcmp(ra.B, rb.B, sizeof ra.B) == 0 &&
+                 memcmp(ra.farfield, rb.farfield, sizeof ra.farfield) == 0 && ra.n == rb.n &&
+                 ra.resid[0] > 0 && rb.resid[0] == -1 && rb.resid[1] == -1 && rb.resid[2] == -1;
+      for (int k = 0; k < 3 && same_nr; k++) {
+        tds_rad2d_result rc;
+        solve(w, mp, 1.1, &p, &rc); /* phi: workspace pointers, so one at a time */
+        double complex keep[64];
+        memcpy(keep, rc.phi[k], rc.n * sizeof keep[0]);
+        solve(w, mp, 1.1, &pn, &rc);
+        same_nr &= rc.n <= 64 && memcmp(keep, rc.phi[k], rc.n * sizeof keep[0]) == 0;
+      }
+    }
+    check_true("rad2d-route-150", same_nr,
+               "no_resid: the same A, B, far field and potentials bit for bit (symmetric and "
+               "asymmetric maps), resid reported -1");
     check_true("rad2d-route-140", rs.route == TDS_RAD2D_ROUTE_SPLIT && rz.route == TDS_RAD2D_ROUTE_ZGELS,
                "route reported: symmetric map %d (split %d), zgels %d (%d)", rs.route,
                TDS_RAD2D_ROUTE_SPLIT, rz.route, TDS_RAD2D_ROUTE_ZGELS);
