@@ -84,6 +84,9 @@ static void push_result(lua_State *L, const tds_rad2d_result *r, const tds_mappi
   tdslua_pushvector(L, r->resid, 3);
   lua_setfield(L, -2, "resid");
   tdslua_setnum(L, "asym", r->asym);
+  static const char *const routes[] = {"?", "split", "normal", "qr", "zgels"};
+  lua_pushstring(L, routes[r->route >= 1 && r->route <= 4 ? r->route : 0]);
+  lua_setfield(L, -2, "route");
   lua_createtable(L, 2, 0);
   lua_pushnumber(L, r->yc);
   lua_rawseti(L, -2, 1);

@@ -25,8 +25,10 @@ help.register{
     draught).  wave_amp = {port = {3}, stbd = {3}}: radiated wave amplitude
     per unit motion amplitude (m/m, m/rad); resid: relative RMS misfit of
     the body condition per mode; asym: max |A_jk - A_kj| / max |A| (a
-    check: 0 for the exact solution); k = omega^2/g; mapping = {method, n,
-    rms, maxdev, note}.
+    check: 0 for the exact solution); k = omega^2/g; route: how the least
+    squares was solved ("split": a symmetric section by parity blocks,
+    "normal": an asymmetric one by normal equations, "qr": by Householder
+    QR, their fallback); mapping = {method, n, rms, maxdev, note}.
     heading = deg (0 following, 90 beam seas from starboard, 180 head):
     adds fk and fd, the sectional Froude-Krylov and (Haskind/STF)
     diffraction forces at the wave number omega^2/g, zero speed, {re, im}

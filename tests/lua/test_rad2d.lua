@@ -72,6 +72,8 @@ local hs = h:wetted{roll = 20}[18]
 local rhs = assert(tdstrip.section_coeffs(hs, 4.0, {roll_centre = {0, 0.028}}))
 check.truthy("lua-rad2d-163", math.abs(rhs.astar[1][2]) > 1e-3, "heeled section 18 couples sway and heave: a23* = " .. rhs.astar[1][2])
 check.rel("lua-rad2d-164", rhs.A[1][2], rhs.A[2][1], 5e-3, "and A23 = A32")
+check.truthy("lua-rad2d-165", rhs.route == "normal" and l.route == "split",
+             "route: the heeled section by normal equations (" .. rhs.route .. "), a Lewis form split by parity (" .. l.route .. ")")
 
 -- misuse raises; expected failures return nil, msg
 check.errors("lua-rad2d-200", function() tdstrip.section_coeffs(pts, 0) end, "omega must be > 0", "omega 0")
