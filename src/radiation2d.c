@@ -59,6 +59,8 @@ struct tds_rad2d_ws {
                                   angles, tabulated once (the map's building blocks: no
                                   power recurrence per solve) */
   double *qar, *qai;             /* n_an * np: σ_q^{-n}/n, all n (both parities' sums at once) */
+  double *ptr, *pti;             /* np * n_an: σ_q^{-n} by n, then q (the contour's sums
+                                  run along the angles) */
   double *qer, *qei, *qor, *qoi; /* n_an * nph: σ_q^{-n}/n at even n = 2l and odd
                                   n = 2l + 1, contiguous in l (a parity's sums) */
   size_t nph;
@@ -164,6 +166,8 @@ tds_rad2d_ws *tds_rad2d_ws_new(size_t n_mp, size_t n_an)
   w->pr = malloc(n_an * w->np * sizeof *w->pr);
   w->pi = malloc(n_an * w->np * sizeof *w->pi);
   w->nph = w->np / 2 + 1;
+  w->ptr = malloc(n_an * w->np * sizeof *w->ptr);
+  w->pti = malloc(n_an * w->np * sizeof *w->pti);
   w->qar = malloc(n_an * w->np * sizeof *w->qar);
   w->qai = malloc(n_an * w->np * sizeof *w->qai);
   w->qer = malloc(n_an * w->nph * sizeof *w->qer);
@@ -177,7 +181,7 @@ tds_rad2d_ws *tds_rad2d_ws_new(size_t n_mp, size_t n_an)
   w->fdz = malloc(n_an * sizeof *w->fdz);
   if (!w->theta || !w->wq || !w->sw || !w->sth || !w->cth || !w->y || !w->z || !w->dy || !w->dz || !w->phi ||
       !w->phi01 || !w->phim || !w->aug || !w->gm || !w->gx || !w->av || !w->tv || !w->sym || !w->mc || !w->ne || !w->e0 || !w->e1 || !w->za || !w->zb ||
-      !w->pr || !w->pi || !w->qar || !w->qai || !w->qer || !w->qei || !w->qor || !w->qoi || !w->inv || !w->fy || !w->fz || !w->fdy || !w->fdz) {
+      !w->pr || !w->pi || !w->ptr || !w->pti || !w->qar || !w->qai || !w->qer || !w->qei || !w->qor || !w->qoi || !w->inv || !w->fy || !w->fz || !w->fdy || !w->fdz) {
     tds_rad2d_ws_free(w);
     return NULL;
   }
@@ -208,6 +212,8 @@ tds_rad2d_ws *tds_rad2d_ws_new(size_t n_mp, size_t n_an)
       qr[j / 2] = ar[j] = pr[j] * w->inv[j];
       qi[j / 2] = ai[j] = pi[j] * w->inv[j];
     }
+    for (size_t j = 0; j < w->np; j++)
+      w->ptr[j * n_an + q] = pr[j], w->pti[j * n_an + q] = pi[j];
   }
   return w;
 }
@@ -242,6 +248,8 @@ void tds_rad2d_ws_free(tds_rad2d_ws *w)
   free(w->zb);
   free(w->pr);
   free(w->pi);
+  free(w->ptr);
+  free(w->pti);
   free(w->qar);
   free(w->qai);
   free(w->qer);
@@ -450,55 +458,6 @@ static void waterline(const tds_mapping *m, double *y_src, double *beam)
 }
 
 /* Contour at the workspace's angles q0 .. n_an-1 into y, z, dy, dz. */
-static int contour(const tds_rad2d_ws *w, const tds_mapping *m, size_t q0, double *y, double *z,
-                   double *dy, double *dz, tds_error *err)
-{
-  /* A fit may leave the mapped curve a hair above z = 0 near the ends:
-   * harmless (the basis is analytic there); 1e-3 a above is a broken map. */
-  double a = m->a, tolz = -1e-3 * a;
-  for (size_t q = q0; q < w->n_an; q++) {
-    double th = w->theta[q];
-    /* ζ = a (σ + Σ c_k σ^{-k}), ζ_θ = -i a (σ - Σ k c_k σ^{-k}), σ^{-k} tabulated */
-    const double *pr = w->pr + q * w->np, *pi = w->pi + q * w->np;
-    double zr = w->sth[q], zi = w->cth[q], sr = zr, si = zi;
-    for (size_t k = 0; k < m->nc; k++) {
-      const double ck = m->c[k], kc = (double)k * ck;
-      zr += ck * pr[k], zi += ck * pi[k];
-      sr -= kc * pr[k], si -= kc * pi[k];
-    }
-    y[q] = a * zr;
-    z[q] = a * zi;
-    dy[q] = a * si; /* -i a (sr + i si) = a si - i a sr */
-    dz[q] = -a * sr;
-    if (!(z[q] >= tolz))
-      return tds_error_set(err, TDS_EINVAL,
-                           "radiation: mapped contour rises above the waterline (z = %g m at "
-                           "theta = %.3f rad)",
-                           z[q], th);
-  }
-  return TDS_OK;
-}
-
-static void zero_result(tds_rad2d_result *r)
-{
-  memset(r, 0, sizeof *r);
-}
-
-/* y += a x, unrolled by four so that the compiler pairs the operations
- * (vector instructions at -O2). */
-static inline void axpy(size_t n, double a, const double *restrict x, double *restrict y)
-{
-  size_t i = 0;
-  for (; i + 4 <= n; i += 4) {
-    y[i] += a * x[i];
-    y[i + 1] += a * x[i + 1];
-    y[i + 2] += a * x[i + 2];
-    y[i + 3] += a * x[i + 3];
-  }
-  for (; i < n; i++)
-    y[i] += a * x[i];
-}
-
 /* Two doubles in one vector register (SSE2 on x86-64, NEON on arm64;
  * GCC/Clang vector extension); loads and stores by memcpy, so any
  * alignment is fine. */
@@ -522,6 +481,84 @@ static inline v4d ld4(const double *p)
 }
 static inline void st4(double *p, v4d v) { memcpy(p, &v, sizeof v); }
 #endif
+
+static int contour(const tds_rad2d_ws *w, const tds_mapping *m, size_t q0, double *y, double *z,
+                   double *dy, double *dz, tds_error *err)
+{
+  /* A fit may leave the mapped curve a hair above z = 0 near the ends:
+   * harmless (the basis is analytic there); 1e-3 a above is a broken map. */
+  const double a = m->a, tolz = -1e-3 * a;
+  const size_t n = w->n_an;
+  /* ζ = a (σ + Σ c_k σ^{-k}), ζ_θ = -i a (σ - Σ k c_k σ^{-k}), σ^{-k}
+   * tabulated; the sums in k order at each angle, the angles side by side
+   * (in y, z, dy, dz as accumulators: zr, zi, sr, si) */
+  double *restrict zr = y, *restrict zi = z, *restrict sr = dz, *restrict si = dy;
+  for (size_t q = q0; q < n; q++)
+    zr[q] = sr[q] = w->sth[q], zi[q] = si[q] = w->cth[q];
+  const size_t nc = m->nc;
+  size_t q = q0;
+#ifdef __AVX__
+  for (; q + 4 <= n; q += 4) {
+    v4d a0 = ld4(zr + q), a1 = ld4(zi + q), a2 = ld4(sr + q), a3 = ld4(si + q);
+    for (size_t k = 0; k < nc; k++) {
+      const double ck = m->c[k], kc = (double)k * ck;
+      const v4d c = {ck, ck, ck, ck}, d = {kc, kc, kc, kc};
+      const v4d p = ld4(w->ptr + k * n + q), s = ld4(w->pti + k * n + q);
+      a0 += c * p, a1 += c * s, a2 -= d * p, a3 -= d * s;
+    }
+    st4(zr + q, a0), st4(zi + q, a1), st4(sr + q, a2), st4(si + q, a3);
+  }
+#endif
+  for (; q + 2 <= n; q += 2) {
+    v2d a0 = ld2(zr + q), a1 = ld2(zi + q), a2 = ld2(sr + q), a3 = ld2(si + q);
+    for (size_t k = 0; k < nc; k++) {
+      const double ck = m->c[k], kc = (double)k * ck;
+      const v2d c = {ck, ck}, d = {kc, kc};
+      const v2d p = ld2(w->ptr + k * n + q), s = ld2(w->pti + k * n + q);
+      a0 += c * p, a1 += c * s, a2 -= d * p, a3 -= d * s;
+    }
+    st2(zr + q, a0), st2(zi + q, a1), st2(sr + q, a2), st2(si + q, a3);
+  }
+  for (; q < n; q++)
+    for (size_t k = 0; k < nc; k++) {
+      const double ck = m->c[k], kc = (double)k * ck, p = w->ptr[k * n + q], s = w->pti[k * n + q];
+      zr[q] += ck * p, zi[q] += ck * s, sr[q] -= kc * p, si[q] -= kc * s;
+    }
+  for (q = q0; q < n; q++) { /* y, z, dy, dz in place */
+    zr[q] = a * zr[q];
+    zi[q] = a * zi[q];
+    si[q] = a * si[q]; /* dy: -i a (sr + i si) = a si - i a sr */
+    sr[q] = -a * sr[q]; /* dz */
+  }
+  for (q = q0; q < n; q++)
+    if (!(zi[q] >= tolz))
+      return tds_error_set(err, TDS_EINVAL,
+                           "radiation: mapped contour rises above the waterline (z = %g m at "
+                           "theta = %.3f rad)",
+                           zi[q], w->theta[q]);
+  return TDS_OK;
+}
+
+static void zero_result(tds_rad2d_result *r)
+{
+  memset(r, 0, sizeof *r);
+}
+
+/* y += a x, unrolled by four so that the compiler pairs the operations
+ * (vector instructions at -O2). */
+static inline void axpy(size_t n, double a, const double *restrict x, double *restrict y)
+{
+  size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    y[i] += a * x[i];
+    y[i + 1] += a * x[i + 1];
+    y[i + 2] += a * x[i + 2];
+    y[i + 3] += a * x[i + 3];
+  }
+  for (; i < n; i++)
+    y[i] += a * x[i];
+}
+
 
 /* Householder pass over rows j..n-1 of the row-major A (ld even), v in
  * column j: w = vᵀA (rows added two at a time, as w += a_i x_i +
