@@ -1787,34 +1787,36 @@ forces:
       }
     }
   } else {
-    /* Σ_j pm_kj Re W_j at each point, the three modes' real and imaginary
-     * sums of two points side by side (twelve independent chains of
-     * additions, each in j order: a single chain waits on each addition) */
-    double pr[3][TDS_RAD2D_MAXCOL], pim[3][TDS_RAD2D_MAXCOL];
-    for (int kk = 0; kk < 3; kk++)
-      for (size_t j = 0; j < nm; j++)
-        pr[kk][j] = creal(pm[kk][j]), pim[kk][j] = cimag(pm[kk][j]);
-    for (size_t q = 0; q < n; q += 2) {
-      const size_t q1 = q + 1 < n ? q + 1 : q;
-      const double *x = w->phim + q * nm, *y = w->phim + q1 * nm;
-      double a0 = 0, a1 = 0, a2 = 0, a3 = 0, a4 = 0, a5 = 0;
-      double b0 = 0, b1 = 0, b2 = 0, b3 = 0, b4 = 0, b5 = 0;
+    /* Σ_j pm_kj Re W_j at each point: the three modes' real and imaginary
+     * sums side by side in vector lanes, each in j order (C: per j the six
+     * coefficients, padded to eight) */
+    double C[TDS_RAD2D_MAXCOL][8];
+    for (size_t j = 0; j < nm; j++) {
+      for (int kk = 0; kk < 3; kk++)
+        C[j][2 * kk] = creal(pm[kk][j]), C[j][2 * kk + 1] = cimag(pm[kk][j]);
+      C[j][6] = C[j][7] = 0;
+    }
+    for (size_t q = 0; q < n; q++) {
+      const double *x = w->phim + q * nm;
+      double f[8];
+#ifdef __AVX__
+      v4d s0 = {0, 0, 0, 0}, s1 = s0;
       for (size_t j = 0; j < nm; j++) {
-        const double xj = x[j], yj = y[j];
-        a0 += pr[0][j] * xj, a1 += pim[0][j] * xj;
-        a2 += pr[1][j] * xj, a3 += pim[1][j] * xj;
-        a4 += pr[2][j] * xj, a5 += pim[2][j] * xj;
-        b0 += pr[0][j] * yj, b1 += pim[0][j] * yj;
-        b2 += pr[1][j] * yj, b3 += pim[1][j] * yj;
-        b4 += pr[2][j] * yj, b5 += pim[2][j] * yj;
+        const v4d xj = {x[j], x[j], x[j], x[j]};
+        s0 += ld4(C[j]) * xj, s1 += ld4(C[j] + 4) * xj;
       }
-      const double fa[6] = {a0, a1, a2, a3, a4, a5}, fb[6] = {b0, b1, b2, b3, b4, b5};
-      for (int kk = 0; kk < 3; kk++) {
+      st4(f, s0), st4(f + 4, s1);
+#else
+      v2d s0 = {0, 0}, s1 = s0, s2 = s0;
+      for (size_t j = 0; j < nm; j++) {
+        const v2d xj = {x[j], x[j]};
+        s0 += ld2(C[j]) * xj, s1 += ld2(C[j] + 2) * xj, s2 += ld2(C[j] + 4) * xj;
+      }
+      st2(f, s0), st2(f + 2, s1), st2(f + 4, s2);
+#endif
+      for (int kk = 0; kk < 3; kk++)
         w->phi[kk * n + q] = P0[kk] * w->phi01[2 * q] + P1[kk] * w->phi01[2 * q + 1] +
-                             fa[2 * kk] + I * fa[2 * kk + 1];
-        w->phi[kk * n + q1] = P0[kk] * w->phi01[2 * q1] + P1[kk] * w->phi01[2 * q1 + 1] +
-                              fb[2 * kk] + I * fb[2 * kk + 1];
-      }
+                             f[2 * kk] + I * f[2 * kk + 1];
     }
   }
   double complex J[9] = {0};
