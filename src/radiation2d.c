@@ -1225,8 +1225,13 @@ static void build(tds_rad2d_ws *w, const tds_mapping *m, int hf, double k, size_
         prow[j] = -Gi[j];
         row[j] = sw * Gr[j];
       }
+    else if (js == 1) /* both parities: unit stride (vectors) */
+      for (size_t j = 0; j < nm; j++) { /* W = σ^{-m} + i K a g */
+        prow[j] = Pr[j] - ka * Gi[j];
+        row[j] = sw * (Pi[j] + ka * Gr[j]);
+      }
     else
-      for (size_t j = j0; j < nm; j += js) { /* W = σ^{-m} + i K a g */
+      for (size_t j = j0; j < nm; j += js) {
         prow[j] = Pr[j] - ka * Gi[j];
         row[j] = sw * (Pi[j] + ka * Gr[j]);
       }
