@@ -54,6 +54,8 @@ struct tds_rad2d_ws {
   size_t ct_q0, ct_nc;
   double ct_a, ct_c[TDS_MAP_MAXC];
   double complex *e0, *e1;       /* n_an each: Gram–Schmidt vectors */
+  double complex *su, *seu, *sf; /* n_an each: the source's u, e^u, e^u E1(u) (build) */
+  size_t *sidx;                  /* n_an: the angles whose E1 takes the series */
   double complex *za, *zb;       /* reference route: n_an * (2 n_mp + 3), n_an * 3 */
   double *pr, *pi;               /* n_an * np: σ_q^{-n} (real, imaginary) at the fixed
                                   angles, tabulated once (the map's building blocks: no
@@ -159,6 +161,10 @@ tds_rad2d_ws *tds_rad2d_ws_new(size_t n_mp, size_t n_an)
   w->sym = malloc((n_an / 2 + 1) * (n_mp + 7) * sizeof *w->sym);
   w->mc = malloc(n_an * 4 * nm * sizeof *w->mc);
   w->ne = malloc(2 * ne_block_size(n_an / 2, n_mp + 1) * sizeof *w->ne);
+  w->su = malloc(n_an * sizeof *w->su);
+  w->seu = malloc(n_an * sizeof *w->seu);
+  w->sf = malloc(n_an * sizeof *w->sf);
+  w->sidx = malloc(n_an * sizeof *w->sidx);
   w->e0 = malloc(n_an * sizeof *w->e0);
   w->e1 = malloc(n_an * sizeof *w->e1);
   w->za = malloc(n_an * (nc + 2) * sizeof *w->za);
@@ -180,7 +186,7 @@ tds_rad2d_ws *tds_rad2d_ws_new(size_t n_mp, size_t n_an)
   w->fdy = malloc(n_an * sizeof *w->fdy);
   w->fdz = malloc(n_an * sizeof *w->fdz);
   if (!w->theta || !w->wq || !w->sw || !w->sth || !w->cth || !w->y || !w->z || !w->dy || !w->dz || !w->phi ||
-      !w->phi01 || !w->phim || !w->aug || !w->gm || !w->gx || !w->av || !w->tv || !w->sym || !w->mc || !w->ne || !w->e0 || !w->e1 || !w->za || !w->zb ||
+      !w->phi01 || !w->phim || !w->aug || !w->gm || !w->gx || !w->av || !w->tv || !w->sym || !w->mc || !w->ne || !w->su || !w->seu || !w->sf || !w->sidx || !w->e0 || !w->e1 || !w->za || !w->zb ||
       !w->pr || !w->pi || !w->ptr || !w->pti || !w->qar || !w->qai || !w->qer || !w->qei || !w->qor || !w->qoi || !w->inv || !w->fy || !w->fz || !w->fdy || !w->fdz) {
     tds_rad2d_ws_free(w);
     return NULL;
@@ -242,6 +248,10 @@ void tds_rad2d_ws_free(tds_rad2d_ws *w)
   free(w->sym);
   free(w->mc);
   free(w->ne);
+  free(w->su);
+  free(w->seu);
+  free(w->sf);
+  free(w->sidx);
   free(w->e0);
   free(w->e1);
   free(w->za);
@@ -283,6 +293,17 @@ static inline double norm2(double complex z) { return creal(z) * creal(z) + cima
  *   otherwise: continued fraction (modified Lentz), which converges in
  *     < 40 iterations there (|u| > 5, at least 40 degrees off the cut). */
 /* As below, with e^u given (eu; the caller often has it). */
+/* expint_upper_e's choice of the power series (|u| = r, Re u = x) */
+#define SERIES(r, x) ((r) <= 2 || (r) + (x) <= 10)
+
+/* e^u E1(u) from the series' sum Σ_{n>=1} (-u)^n/(n n!) = sr + i si */
+static double complex series_finish(double complex u, double complex eu, double r, double sr,
+                                    double si)
+{
+  double complex lg = log(r) + I * atan2(cimag(u), creal(u)); /* atan2(+0, x < 0) = π */
+  return eu * (-EULER_GAMMA - lg - (sr + I * si));
+}
+
 static double complex expint_upper_e(double complex u, double complex eu)
 {
   double x = creal(u), r = sqrt(x * x + cimag(u) * cimag(u));
@@ -302,7 +323,7 @@ static double complex expint_upper_e(double complex u, double complex eu)
     }
     return s;
   }
-  if (r <= 2 || r + x <= 10) {
+  if (SERIES(r, x)) {
     double complex t = 1, sum = 0;
     for (int n = 1; n < 300; n++) {
       t *= -u / (double)n;
@@ -311,9 +332,7 @@ static double complex expint_upper_e(double complex u, double complex eu)
       if (norm2(d) <= 1e-34 * norm2(sum))
         break;
     }
-    const double sr = creal(sum), si = cimag(sum);
-    double complex lg = log(r) + I * atan2(cimag(u), x); /* atan2(+0, x < 0) = π on the axis */
-    return eu * (-EULER_GAMMA - lg - (sr + I * si));
+    return series_finish(u, eu, r, creal(sum), cimag(sum));
   }
   /* e^u E1(u) = 1/(u+1 - 1²/(u+3 - 2²/(u+5 - ...))) */
   double complex b = u + 1.0, c = 1e300, d = 1.0 / b, h = d;
@@ -339,7 +358,7 @@ static double complex expint_upper_e(double complex u, double complex eu)
 static double complex expint_upper(double complex u)
 {
   double r = sqrt(creal(u) * creal(u) + cimag(u) * cimag(u));
-  return expint_upper_e(u, (r >= 40 || !(r <= 2 || r + creal(u) <= 10)) ? 0 : cexp(u));
+  return expint_upper_e(u, (r >= 40 || !SERIES(r, creal(u))) ? 0 : cexp(u));
 }
 
 double complex tds_rad2d_expint(double complex u)
@@ -351,15 +370,34 @@ double complex tds_rad2d_expint(double complex u)
 
 /* Source (W0r, W0i) and dipole a d/dζ (W1r, W1i) at ζ - y_s = yp + i z,
  * analytic pieces: Φ = Re Wr + i Re Wi, Ψ = Im Wr + i Im Wi (i = time). */
+/* u = iK(ζ - y_s) (upper half plane: |y|) and e^u = e^{-kz} e^{i k|y|},
+ * the wave term and the series' factor. */
+static inline void source_u(double k, double yp, double z, double complex *u, double complex *eu)
+{
+  *u = -k * z + I * (k * fabs(yp));
+  double ez = exp(-k * z), ky = k * fabs(yp);
+  *eu = ez * (cos(ky) + I * sin(ky));
+}
+
+/* source_dipole from F = e^u E1(u) and e^u (source_u) */
+static void source_dipole_f(double k, double a, double yp, double z, int dipole, double complex F,
+                            double complex eu, double complex *w0r, double complex *w0i,
+                            double complex *w1r, double complex *w1i);
+
 static void source_dipole(double k, double a, double yp, double z, int dipole,
                           double complex *w0r, double complex *w0i, double complex *w1r,
                           double complex *w1i)
 {
-  double complex u = -k * z + I * (k * fabs(yp));
-  /* e^u = e^{-kz} e^{i k|y|}: the wave term E below and the series' factor */
-  double ez = exp(-k * z), ky = k * fabs(yp);
-  double complex eu = ez * (cos(ky) + I * sin(ky));
-  double complex F = expint_upper_e(u, eu), E = eu;
+  double complex u, eu;
+  source_u(k, yp, z, &u, &eu);
+  source_dipole_f(k, a, yp, z, dipole, expint_upper_e(u, eu), eu, w0r, w0i, w1r, w1i);
+}
+
+static void source_dipole_f(double k, double a, double yp, double z, int dipole, double complex F,
+                            double complex eu, double complex *w0r, double complex *w0i,
+                            double complex *w1r, double complex *w1i)
+{
+  double complex E = eu;
   double s = 1;
   if (yp < 0) {
     F = conj(F);
@@ -481,6 +519,98 @@ static inline v4d ld4(const double *p)
 }
 static inline void st4(double *p, v4d v) { memcpy(p, &v, sizeof v); }
 #endif
+
+/* ---- e^u E1(u) at many points: the series in vector lanes ---- */
+#ifdef __AVX__
+#define NL 4
+typedef v4d vl;
+typedef long long vli __attribute__((vector_size(32)));
+#else
+#define NL 2
+typedef v2d vl;
+typedef long long vli __attribute__((vector_size(16)));
+#endif
+static inline vl ldl(const double *p)
+{
+  vl v;
+  memcpy(&v, p, sizeof v);
+  return v;
+}
+static inline vl bcl(double x)
+{
+  vl v;
+  for (int i = 0; i < NL; i++)
+    v[i] = x;
+  return v;
+}
+/* lanes of a where m is set, of b elsewhere */
+static inline vl blendl(vli m, vl a, vl b)
+{
+  vli ai, bi, r;
+  memcpy(&ai, &a, sizeof ai);
+  memcpy(&bi, &b, sizeof bi);
+  r = (ai & m) | (bi & ~m);
+  vl o;
+  memcpy(&o, &r, sizeof o);
+  return o;
+}
+
+/* expint_upper_e's series sum Σ (-u)^n/(n n!) for NL values u = ur + i ui
+ * at once: in each lane the scalar loop's operations in its order (t *=
+ * -u/n as (tr qr - ti qi, tr qi + ti qr), d = t/n, sum += d), and a lane
+ * stops where that loop breaks (its t and sum then kept). */
+static void series_lanes(const double *ur, const double *ui, double *sr, double *si)
+{
+  const vl xr = ldl(ur), xi = ldl(ui), lim = bcl(1e-34);
+  vl tr = bcl(1), ti = bcl(0), s_r = bcl(0), s_i = bcl(0);
+  vli act;
+  memset(&act, 0xff, sizeof act);
+  for (int n = 1; n < 300; n++) {
+    const vl nn = bcl((double)n), qr = -xr / nn, qi = -xi / nn;
+    const vl ntr = tr * qr - ti * qi, nti = tr * qi + ti * qr;
+    const vl dr = ntr / nn, di = nti / nn, nsr = s_r + dr, nsi = s_i + di;
+    tr = blendl(act, ntr, tr), ti = blendl(act, nti, ti);
+    s_r = blendl(act, nsr, s_r), s_i = blendl(act, nsi, s_i);
+    const vli stop = dr * dr + di * di <= lim * (nsr * nsr + nsi * nsi);
+    act &= ~stop;
+    int any = 0;
+    for (int l = 0; l < NL; l++)
+      any |= act[l] != 0;
+    if (!any)
+      break;
+  }
+  memcpy(sr, &s_r, sizeof s_r);
+  memcpy(si, &s_i, sizeof s_i);
+}
+
+/* F[q] = expint_upper_e(u[q], eu[q]) for q = q0..n-1, the series' points
+ * NL at a time (series_lanes: the same values bit for bit); idx: n of
+ * scratch. */
+static void expint_many(size_t q0, size_t n, const double complex *u, const double complex *eu,
+                        double complex *F, size_t *idx)
+{
+  size_t ns = 0;
+  for (size_t q = q0; q < n; q++) {
+    const double x = creal(u[q]), r = sqrt(x * x + cimag(u[q]) * cimag(u[q]));
+    if (r < 40 && SERIES(r, x))
+      idx[ns++] = q;
+    else
+      F[q] = expint_upper_e(u[q], eu[q]);
+  }
+  for (size_t i = 0; i < ns; i += NL) {
+    double ur[NL], ui[NL], sr[NL], si[NL];
+    for (size_t l = 0; l < NL; l++) { /* (a short last group repeats its last point) */
+      const size_t j = idx[i + l < ns ? i + l : ns - 1];
+      ur[l] = creal(u[j]), ui[l] = cimag(u[j]);
+    }
+    series_lanes(ur, ui, sr, si);
+    for (size_t l = 0; l < NL && i + l < ns; l++) {
+      const size_t j = idx[i + l];
+      const double x = creal(u[j]), r = sqrt(x * x + cimag(u[j]) * cimag(u[j]));
+      F[j] = series_finish(u[j], eu[j], r, sr[l], si[l]);
+    }
+  }
+}
 
 static int contour(const tds_rad2d_ws *w, const tds_mapping *m, size_t q0, double *y, double *z,
                    double *dy, double *dz, tds_error *err)
@@ -1214,6 +1344,11 @@ static void build(tds_rad2d_ws *w, const tds_mapping *m, int hf, double k, size_
     w->mc_nc = nc;
     memcpy(w->mc_c, m->c, nc * sizeof *m->c);
   }
+  if (!hf) { /* the source's e^u E1(u) at every angle at once (expint_many) */
+    for (size_t q = q0; q < n; q++)
+      source_u(k, w->y[q] - y_s, w->z[q], &w->su[q], &w->seu[q]);
+    expint_many(q0, n, w->su, w->seu, w->sf, w->sidx);
+  }
   for (size_t q = q0; q < n; q++) {
     const double sw = w->sw[q];
     const double *c4 = w->mc + q * 4 * nm, *Pr = c4, *Pi = c4 + nm, *Gr = c4 + 2 * nm,
@@ -1246,7 +1381,8 @@ static void build(tds_rad2d_ws *w, const tds_mapping *m, int hf, double k, size_
       w->phi01[2 * q] = w->phi01[2 * q + 1] = 0;
     } else {
       double complex w0r, w0i, w1r, w1i;
-      source_dipole(k, a, y - y_s, z, par & 2, &w0r, &w0i, &w1r, &w1i); /* dipole: odd */
+      source_dipole_f(k, a, y - y_s, z, par & 2, w->sf[q], w->seu[q], &w0r, &w0i, &w1r,
+                      &w1i); /* dipole: odd */
       b[0] = sw * cimag(w0r);
       b[1] = sw * cimag(w0i);
       b[2] = sw * cimag(w1r);

@@ -168,6 +168,31 @@ int main(void)
     tds_map_ws_free(w2);
     tds_section_free(s10);
   }
+  /* the time domain's settings (timedomain.c: tolerance 1e-3, lean rms,
+   * no validation, the last two steps' angles extrapolated, a warm state
+   * per section) on the same heel steps */
+  {
+    tds_map_opts ot = o;
+    ot.validate = 0, ot.tol = 1e-3, ot.lean = 1, ot.extrapolate = 1;
+    tds_map_warm *ws = tds_map_warm_new(MAXP);
+    tds_mapping a;
+    tds_map_multi_warm(seq[0], nseq[0], &ot, NULL, ws, w, &a, &err);
+    double best = INFINITY;
+    int its = 0, calls = 0;
+    for (int blk = 0; blk < BLOCKS; blk++) {
+      double t0 = now();
+      for (int r = 0; r < R; r++) {
+        int k = 1 + r % (NSTEP - 1);
+        tds_map_multi_warm(seq[k], nseq[k], &ot, &a, ws, w, &a, &err);
+        its += a.iterations, calls++;
+      }
+      best = fmin(best, (now() - t0) / R * 1e6);
+    }
+    printf("  the time domain's settings (tol 1e-3, lean, extrapolated), heel steps: %.1f us, "
+           "%.1f iterations\n",
+           best, (double)its / calls);
+    tds_map_warm_free(ws);
+  }
   double lw = INFINITY;
   for (int b = 0; b < BLOCKS; b++) {
     double t0 = now();
