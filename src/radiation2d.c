@@ -1426,6 +1426,32 @@ static int solve_zgels(tds_rad2d_ws *w, size_t ncol, double complex P0[3], doubl
   return TDS_OK;
 }
 
+#ifndef TDS_VARIANT_AVX2
+void tds_rad2d_expint_many_avx2(size_t n, const double complex *u, double complex *F);
+#endif
+
+void tds_rad2d_expint_many(size_t n, const double complex *u, double complex *F)
+{
+#ifndef TDS_VARIANT_AVX2
+  if (tds_cpu_avx2()) {
+    tds_rad2d_expint_many_avx2(n, u, F);
+    return;
+  }
+#endif
+  enum { CH = 64 };
+  double complex eu[CH];
+  size_t idx[CH];
+  for (size_t q0 = 0; q0 < n; q0 += CH) {
+    const size_t m = n - q0 < CH ? n - q0 : CH;
+    for (size_t q = 0; q < m; q++) { /* expint_upper's factor */
+      const double complex v = u[q0 + q];
+      const double r = sqrt(creal(v) * creal(v) + cimag(v) * cimag(v));
+      eu[q] = (r >= 40 || !SERIES(r, creal(v))) ? 0 : cexp(v);
+    }
+    expint_many(0, m, u + q0, eu, F + q0, idx);
+  }
+}
+
 /* ---- symmetric sections ----
  * For a map with only odd coefficients (symmetric about the centreplane),
  * on the symmetric angles (n_an even), the least-squares problem splits

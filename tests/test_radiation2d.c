@@ -236,6 +236,38 @@ static void test_expint(void)
              jump);
 }
 
+/* The solve's batched e^u E1(u) (the series in vector lanes) against the
+ * scalar function, bit for bit: 2003 points over the upper half plane
+ * (every branch: series, continued fraction, asymptotic; the lanes' short
+ * last group), in the running build and the baseline one. */
+static void test_expint_many(void)
+{
+  enum { N = 2003 };
+  static double complex u[N], F[N];
+  unsigned long long s = 7;
+  for (int i = 0; i < N; i++) {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    double r = 50 * pow((double)(s >> 11) / 9007199254740992.0, 2) + 1e-3;
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    double th = PI * (double)(s >> 11) / 9007199254740992.0; /* 0 .. π */
+    u[i] = r * cos(th) + I * r * sin(th);
+  }
+  u[0] = -3.0; /* on the cut, from above */
+  int bad = 0;
+  for (int b = 0; b < 2; b++) {
+    tds_cpu_set_avx2(b == 0);
+    tds_rad2d_expint_many(N, u, F);
+    for (int i = 0; i < N; i++) {
+      double complex e = tds_rad2d_expint(u[i]);
+      bad += memcmp(&e, &F[i], sizeof e) != 0;
+    }
+  }
+  tds_cpu_set_avx2(1);
+  check_true("rad2d-expint-200", bad == 0,
+             "batched e^u E1(u) (series in vector lanes) == scalar, bit for bit: %d of %d differ",
+             bad, 2 * N);
+}
+
 static void test_source_integrals(void)
 {
   /* (3.118)-(3.119) and their series (3.123)-(3.129) against direct
@@ -1201,6 +1233,7 @@ int main(void)
   if (!w)
     return check_summary();
   test_expint();
+  test_expint_many();
   test_source_integrals();
   test_source_pde();
   test_semicircle(w);
