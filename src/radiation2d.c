@@ -495,7 +495,6 @@ static void waterline(const tds_mapping *m, double *y_src, double *beam)
   *beam = 2 * m->a * (1 + odd);
 }
 
-/* Contour at the workspace's angles q0 .. n_an-1 into y, z, dy, dz. */
 /* Two doubles in one vector register (SSE2 on x86-64, NEON on arm64;
  * GCC/Clang vector extension); loads and stores by memcpy, so any
  * alignment is fine. */
@@ -612,6 +611,7 @@ static void expint_many(size_t q0, size_t n, const double complex *u, const doub
   }
 }
 
+/* Contour at the workspace's angles q0 .. n_an-1 into y, z, dy, dz. */
 static int contour(const tds_rad2d_ws *w, const tds_mapping *m, size_t q0, double *y, double *z,
                    double *dy, double *dz, tds_error *err)
 {
