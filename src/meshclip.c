@@ -507,8 +507,16 @@ void tds_meshclip_banded(const tds_meshclip_bands *b, const double *xyz, size_t 
    * half, the starboard half copies the port half. */
   const double thr = 64 * DBL_EPSILON * (2 * b->scale + fabs(c));
 #define DEPTH(v) (n0 * xyz[3 * (v)] + n1 * xyz[3 * (v) + 1] + n2 * xyz[3 * (v) + 2] - c)
+  /* Without the cones the interior rings' flags are one vector pass over
+   * all their vertices (the mirror half's too: with n_y = 0 a mirrored
+   * vertex's depth is the same sum), the end rings' depths ring by ring. */
+  const int one_pass = !b->use_cones && b->nring > 2;
+  if (one_pass)
+    depths(b, ng, nrv - 2 * ng, n0, n1, n2, c, NULL, wf);
   for (size_t r0 = 0, ri = 0; r0 < nrv; r0 += ng, ri++)
     for (size_t h = 0; h < (half ? 1u : 2u); h++) {
+      if (one_pass && ri > 0 && ri + 1 < b->nring)
+        break;
       const size_t k0 = r0 + h * nw, len = h ? ng - nw : nw;
       int dir = 0;
       if (b->use_cones && b->cone_ok[2 * ri + h]) {
