@@ -84,10 +84,10 @@ int tds_meshclip_mirrored(const double *xyz, const int *tri, size_t nring, size_
  * formed.  The flags are those of the vertex-by-vertex pass (the depths
  * differ by more than their rounding), so the results are the same bit
  * for bit.  Off by default: the vertex-by-vertex pass runs in vectors
- * along per-coordinate copies of the ring vertices (flags only, on the
- * interior rings) and was measured 12-18 % faster over the whole clip at
- * heel 20 and roll/pitch/yaw, 12 % upright; bisection wins only for
- * pitch and yaw without roll (App. A's 20/20: 6 %).  on = 1 bisects. */
+ * along per-coordinate copies of the ring vertices (flags only, the
+ * interior rings in one pass) and was measured 10-25 % faster over the
+ * whole clip (upright, heel 20, roll/pitch/yaw, pitch and yaw 20).
+ * on = 1 bisects. */
 void tds_meshclip_bands_set_cones(tds_meshclip_bands *b, int on);
 void tds_meshclip_banded(const tds_meshclip_bands *b, const double *xyz, size_t nvert,
                          const int *tri, const double *pre, size_t ntri,
