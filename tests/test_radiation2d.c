@@ -749,6 +749,26 @@ static void test_energy_symmetry(tds_rad2d_ws *w)
     pzg.method = TDS_RAD2D_ZGELS;
     solve(w, &lm, 1.1, &p, &rs);
     solve(w, &hm, 1.1, &pzg, &rz);
+    /* the fallback: N_mp = 30 on the fewest angles allowed (64 = 2 N_mp + 4)
+     * leaves the high multipoles barely resolved, the normal equations'
+     * pivots fall below their bound, and the solve takes the QR: route
+     * "qr", the same bits as the QR forced */
+    {
+      tds_rad2d_ws *wa = tds_rad2d_ws_new(30, 64), *wb = tds_rad2d_ws_new(30, 64);
+      int fb = wa && wb;
+      if (fb) {
+        tds_rad2d_ws_general_qr(wb, 1);
+        tds_rad2d_result ra, rb;
+        fb = !solve(wa, &hm, 1.3, &p, &ra) && !solve(wb, &hm, 1.3, &p, &rb) &&
+             ra.route == TDS_RAD2D_ROUTE_QR && memcmp(ra.A, rb.A, sizeof ra.A) == 0 &&
+             memcmp(ra.B, rb.B, sizeof ra.B) == 0 && memcmp(ra.resid, rb.resid, sizeof ra.resid) == 0;
+      }
+      check_true("rad2d-route-135", fb,
+                 "normal equations declined (N_mp 30 on 64 angles): the QR route, the same bits "
+                 "as the QR forced");
+      tds_rad2d_ws_free(wa);
+      tds_rad2d_ws_free(wb);
+    }
     /* no_resid (the time domain's sections): the same solution bit for
      * bit, resid -1 */
     int same_nr = 1;
