@@ -501,10 +501,11 @@ void tds_meshclip_banded(const tds_meshclip_bands *b, const double *xyz, size_t 
   const int half = b->mirror && n1 == 0 &&
                    (!pl->eu || (pl->eu[1] == 0 && pl->ev[0] == 0 && pl->ev[2] == 0 && pl->o[1] == 0));
   const size_t ng = b->ng, nw = ng / 2, nrv = b->nring * ng;
-  /* Vertex sides, ring half by ring half: by bisection where the depth is
-   * strictly monotone along the half (the flags only; banded_cut finds the
-   * depths of the quads it clips), else every vertex.  With the mirror
-   * half, the starboard half copies the port half. */
+  /* Vertex sides (the flags only on interior rings: banded_cut finds the
+   * depths of the quads it clips).  With the cones, ring half by ring half:
+   * by bisection where the depth is strictly monotone along the half, else
+   * every vertex, and with the mirror half the starboard half copies the
+   * port half.  Without them (the default) one vector pass below. */
   const double thr = 64 * DBL_EPSILON * (2 * b->scale + fabs(c));
 #define DEPTH(v) (n0 * xyz[3 * (v)] + n1 * xyz[3 * (v) + 1] + n2 * xyz[3 * (v) + 2] - c)
   /* Without the cones the interior rings' flags are one vector pass over
@@ -513,10 +514,10 @@ void tds_meshclip_banded(const tds_meshclip_bands *b, const double *xyz, size_t 
   const int one_pass = !b->use_cones && b->nring > 2;
   if (one_pass)
     depths(b, ng, nrv - 2 * ng, n0, n1, n2, c, NULL, wf);
-  for (size_t r0 = 0, ri = 0; r0 < nrv; r0 += ng, ri++)
+  for (size_t r0 = 0, ri = 0; r0 < nrv; r0 += ng, ri++) {
+    if (one_pass && ri > 0 && ri + 1 < b->nring)
+      continue; /* (in the one pass) */
     for (size_t h = 0; h < (half ? 1u : 2u); h++) {
-      if (one_pass && ri > 0 && ri + 1 < b->nring)
-        break;
       const size_t k0 = r0 + h * nw, len = h ? ng - nw : nw;
       int dir = 0;
       if (b->use_cones && b->cone_ok[2 * ri + h]) {
@@ -563,6 +564,7 @@ void tds_meshclip_banded(const tds_meshclip_bands *b, const double *xyz, size_t 
           wf[u] = wf[v];
         }
     }
+  }
   for (size_t v = nrv; v < nvert; v++) {
     dist[v] = DEPTH(v);
     wf[v] = dist[v] > 0;

@@ -283,16 +283,6 @@ size_t tds_rad2d_ws_nmp(const tds_rad2d_ws *w) { return w->n_mp; }
 
 static inline double norm2(double complex z) { return creal(z) * creal(z) + cimag(z) * cimag(z); }
 
-/* Im u >= 0 (the principal value from above on the negative real axis).
- * Regions (checked against 30-digit mpmath values, see the tests):
- *   |u| + Re u <= 10 (or |u| <= 2), |u| < 40: power series; the terms grow to
- *     e^{|u|} while the sum is ~ e^{-Re u}/|u|, so at most ~4 digits are lost;
- *   |u| >= 40: asymptotic series, truncated at its smallest term (error
- *     ~ e^{-|u|} relative, and the part switched on near the negative
- *     axis is ~ π e^{Re u} ≤ π e^{-|u|+10}: below 1e-13 everywhere);
- *   otherwise: continued fraction (modified Lentz), which converges in
- *     < 40 iterations there (|u| > 5, at least 40 degrees off the cut). */
-/* As below, with e^u given (eu; the caller often has it). */
 /* expint_upper_e's choice of the power series (|u| = r, Re u = x) */
 #define SERIES(r, x) ((r) <= 2 || (r) + (x) <= 10)
 
@@ -304,6 +294,16 @@ static double complex series_finish(double complex u, double complex eu, double 
   return eu * (-EULER_GAMMA - lg - (sr + I * si));
 }
 
+/* Im u >= 0 (the principal value from above on the negative real axis).
+ * Regions (checked against 30-digit mpmath values, see the tests):
+ *   |u| + Re u <= 10 (or |u| <= 2), |u| < 40: power series; the terms grow to
+ *     e^{|u|} while the sum is ~ e^{-Re u}/|u|, so at most ~4 digits are lost;
+ *   |u| >= 40: asymptotic series, truncated at its smallest term (error
+ *     ~ e^{-|u|} relative, and the part switched on near the negative
+ *     axis is ~ π e^{Re u} ≤ π e^{-|u|+10}: below 1e-13 everywhere);
+ *   otherwise: continued fraction (modified Lentz), which converges in
+ *     < 40 iterations there (|u| > 5, at least 40 degrees off the cut). */
+/* As below, with e^u given (eu; the caller often has it). */
 static double complex expint_upper_e(double complex u, double complex eu)
 {
   double x = creal(u), r = sqrt(x * x + cimag(u) * cimag(u));
@@ -368,8 +368,6 @@ double complex tds_rad2d_expint(double complex u)
   return expint_upper(creal(u) + I * fabs(cimag(u))); /* -0 -> +0 */
 }
 
-/* Source (W0r, W0i) and dipole a d/dζ (W1r, W1i) at ζ - y_s = yp + i z,
- * analytic pieces: Φ = Re Wr + i Re Wi, Ψ = Im Wr + i Im Wi (i = time). */
 /* u = iK(ζ - y_s) (upper half plane: |y|) and e^u = e^{-kz} e^{i k|y|},
  * the wave term and the series' factor. */
 static inline void source_u(double k, double yp, double z, double complex *u, double complex *eu)
@@ -379,20 +377,9 @@ static inline void source_u(double k, double yp, double z, double complex *u, do
   *eu = ez * (cos(ky) + I * sin(ky));
 }
 
-/* source_dipole from F = e^u E1(u) and e^u (source_u) */
-static void source_dipole_f(double k, double a, double yp, double z, int dipole, double complex F,
-                            double complex eu, double complex *w0r, double complex *w0i,
-                            double complex *w1r, double complex *w1i);
-
-static void source_dipole(double k, double a, double yp, double z, int dipole,
-                          double complex *w0r, double complex *w0i, double complex *w1r,
-                          double complex *w1i)
-{
-  double complex u, eu;
-  source_u(k, yp, z, &u, &eu);
-  source_dipole_f(k, a, yp, z, dipole, expint_upper_e(u, eu), eu, w0r, w0i, w1r, w1i);
-}
-
+/* Source (W0r, W0i) and dipole a d/dζ (W1r, W1i) at ζ - y_s = yp + i z,
+ * analytic pieces: Φ = Re Wr + i Re Wi, Ψ = Im Wr + i Im Wi (i = time),
+ * from F = e^u E1(u) and e^u (source_u). */
 static void source_dipole_f(double k, double a, double yp, double z, int dipole, double complex F,
                             double complex eu, double complex *w0r, double complex *w0i,
                             double complex *w1r, double complex *w1i)
@@ -413,6 +400,16 @@ static void source_dipole_f(double k, double a, double yp, double z, int dipole,
   }
   *w1r = -I * ka * F + a / (yp + I * z) + TDS_PI * s * ka * E;
   *w1i = I * TDS_PI * ka * E;
+}
+
+/* source_dipole_f with its F and e^u */
+static void source_dipole(double k, double a, double yp, double z, int dipole,
+                          double complex *w0r, double complex *w0i, double complex *w1r,
+                          double complex *w1i)
+{
+  double complex u, eu;
+  source_u(k, yp, z, &u, &eu);
+  source_dipole_f(k, a, yp, z, dipole, expint_upper_e(u, eu), eu, w0r, w0i, w1r, w1i);
 }
 
 void tds_rad2d_source(double k, double y, double z, double complex *phi0, double complex *psi0,
@@ -689,7 +686,6 @@ static inline void axpy(size_t n, double a, const double *restrict x, double *re
     y[i] += a * x[i];
 }
 
-
 /* Householder pass over rows j..n-1 of the row-major A (ld even), v in
  * column j: w = vᵀA (rows added two at a time, as w += a_i x_i +
  * a_{i+1} x_{i+1}), then A -= τ v w, on the columns from j + 1 (from j
@@ -916,16 +912,19 @@ static int gram_schmidt(tds_rad2d_ws *w, const double *R, size_t ld, size_t c0, 
 /* ---- the general route by normal equations ----
  * The general (asymmetric) least-squares problem is small and well
  * conditioned: the real multipole + constant columns A (n x ncol) of a
- * mapped section have cond(A) < 10 (measured with LAPACK's SVD on heeled
- * Series 60 sections, see the tests), so the normal equations AᵀA x = Aᵀb
- * lose nothing that matters (cond² ε < 1e-13) and cost less than the
+ * mapped section have cond(A) <= 30 (measured with LAPACK's SVD on heeled
+ * Series 60 sections 0-60 deg, N_mp 8-32, all frequencies), so the normal
+ * equations AᵀA x = Aᵀb lose nothing that matters (cond² ε ~ 1e-13; the
+ * tests compare them with the QR) and cost less than the
  * Householder pass: one symmetric product of the augmented matrix [A | b]
  * with itself (a rank-1 update per row, along the rows: wide vectors),
  * then a Cholesky elimination of the ncol pivots carried through the
  * right-hand-side columns.  That leaves R (RᵀR = AᵀA, the QR's R up to
  * signs), Y = R⁻ᵀAᵀb, and in the trailing block the inner products of
  * the least-squares residuals, <r_a, r_b> = <a, b> - Y_aᵀY_b: all the
- * complex 2-column step needs (no residual vector is formed).  A pivot
+ * complex 2-column step needs (the diagnostic resid, whose difference of
+ * squared norms would lose digits, is summed from the residuals
+ * themselves, residuals_ne, when it is wanted).  A pivot
  * below 1e-4 of its column's squared norm (the column less than 1 % out of
  * the span of the others), or a wave column nearly in the span, sends the
  * solve back to the QR route (the residual inner products are then too
