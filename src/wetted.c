@@ -81,6 +81,9 @@ struct tds_wetted_ws {
   double *lf; /* their height above the surface, f = z - z_s(y) */
   unsigned char *lt; /* type of the segment ending at each loop point */
   size_t ln, lcap;
+  int *ea, *eb;      /* single_loop: the cut edges, + end first, in ring order */
+  unsigned char *et; /* and the type of the segment into each */
+  size_t ecap;
   size_t *ls; /* loop starts, nl + 1 entries */
   size_t nl, lscap;
   tds_pt *ap; /* arc points */
@@ -546,6 +549,9 @@ void tds_wetted_ws_free(tds_wetted_ws *w)
   free(w->lp);
   free(w->lf);
   free(w->lt);
+  free(w->ea);
+  free(w->eb);
+  free(w->et);
   free(w->ls);
   free(w->ap);
   free(w->arcs);
@@ -896,6 +902,23 @@ static size_t column_crossing(const unsigned char *sd, size_t ng, size_t k, size
   return e;
 }
 
+/* column_crossing's answer (the one fall along column k, rings ra .. rb)
+ * searched from ring e0 (a neighbour column's), up or down by the side of
+ * ring e0: the same band, as the sides fall once. */
+static size_t crossing_near(const unsigned char *sd, size_t ng, size_t k, size_t e0, size_t ra,
+                            size_t rb)
+{
+  size_t e = e0;
+  if (sd[e * ng + k]) {
+    while (e < rb && sd[(e + 1) * ng + k])
+      e++;
+    return e; /* (rb: no fall) */
+  }
+  while (e > ra && !sd[e * ng + k])
+    e--;
+  return sd[e * ng + k] ? e : rb;
+}
+
 /* The cut through quad column q (columns q and q1 = q + 1 mod ng) from
  * band e, where column q crosses, to band f, where column q1 does: in
  * each band, the diagonal where its ends differ in side, then the ring
@@ -967,22 +990,81 @@ static int one_loop_layout(const tds_wetted_ws *w, double c, int tie, size_t gfi
   return 1;
 }
 
-/* The one loop of one_loop_layout, walked from column 0 without the search
- * for other loops.  Returns 1 after walking (*shortcut = 2), -1 out of
- * memory, 0 to fall back to the search. */
+/* Cut points of edges ea[i] (+ end) - eb[i] into p[0 .. n-1]: cut_point's
+ * arithmetic, one point per lane (the loop vectorises with gathers; each
+ * lane does the scalar operations in their order, so the same bits). */
+static void cut_points(const tds_wetted_ws *w, double c, const int *restrict ea,
+                       const int *restrict eb, size_t n, tds_pt *restrict p)
+{
+  const double *restrict D = w->D, *restrict X = w->rx, *restrict Y = w->ry, *restrict Z = w->rz;
+  const double *r = w->f.r;
+  const double r3 = r[3], r4 = r[4], r5 = r[5], t1 = w->f.t[1];
+  const double r6 = r[6], r7 = r[7], r8 = r[8], t2 = w->f.t[2], hg = w->h_g;
+  for (size_t i = 0; i < n; i++) {
+    const int a = ea[i], b = eb[i];
+    double da = D[a] - c, db = D[b] - c;
+    double s = da / (da - db);
+    s = s < 0 ? 0 : s > 1 ? 1 : s;
+    double x0 = X[a] + s * (X[b] - X[a]), x1 = Y[a] + s * (Y[b] - Y[a]),
+           x2 = Z[a] + s * (Z[b] - Z[a]);
+    p[i].y = r3 * x0 + r4 * x1 + r5 * x2 + t1;
+    p[i].z = (r6 * x0 + r7 * x1 + r8 * x2 + t2) - hg;
+  }
+}
+
+/* Edge a-b (opposite sides) appended to the edge list, + end first. */
+static inline void edge_push(const unsigned char *sd, size_t a, size_t b, int *ea, int *eb,
+                             size_t *n)
+{
+  ea[*n] = (int)(sd[a] ? a : b);
+  eb[*n] = (int)(sd[a] ? b : a);
+  (*n)++;
+}
+
+/* quad_column's edges (its order and orientation) appended to ea/eb. */
+static void quad_column_edges(const tds_wetted_ws *w, size_t q, size_t e, size_t f, int *ea,
+                              int *eb, size_t *n)
+{
+  const size_t ng = w->ng, q1 = q + 1 < ng ? q + 1 : 0;
+  const unsigned char *sd = w->side;
+  size_t r = e;
+  for (;;) {
+    size_t a = r * ng + q, b = (r + 1) * ng + q1;
+    if (w->diag[q])
+      a = r * ng + q1, b = (r + 1) * ng + q;
+    if (sd[a] != sd[b])
+      edge_push(sd, a, b, ea, eb, n);
+    if (r == f)
+      break;
+    size_t rr = f > e ? r + 1 : r;
+    edge_push(sd, rr * ng + q, rr * ng + q1, ea, eb, n);
+    r = f > e ? r + 1 : r - 1;
+  }
+}
+
+/* The one loop of one_loop_layout, without the search for other loops
+ * (*shortcut = 2): what the walk from quad 0 of the band where column 0
+ * crosses gives, the same points in the same order, found from the
+ * layout instead of triangle by triangle.  In ring order the loop is
+ * column 0's crossing, quad column 0's cuts (quad_column), column 1's
+ * crossing, ..., quad column ng-1's (the deck); the walk runs that way
+ * round, or the other way when the triangles are stored flipped, and
+ * starts at its first triangle's exit edge: the list is turned to start
+ * there.  The segment into a point lies in the quad column before it (its
+ * type).  Returns 1 (loop in lp/lt), -1 out of memory, 0 to fall back to
+ * the search. */
 static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_t glast, size_t nbox,
                        int *shortcut)
 {
   if (!one_loop_layout(w, c, tie, gfirst, glast, nbox, w->ng, w->rplus)) /* after classify */
     return 0;
   const unsigned char *sd = w->side;
-  size_t ra = gfirst - 1, rb = glast, ng = w->ng;
-  size_t r = ra;
-  while (r < rb && !(sd[r * ng] && !sd[(r + 1) * ng]))
-    r++;
-  if (r == rb)
+  const size_t ra = gfirst - 1, rb = glast, ng = w->ng;
+  /* the walk's first point: the exit edge of quad 0's first cut triangle */
+  size_t r0 = column_crossing(sd, ng, 0, ra, rb);
+  if (r0 == rb)
     return 0;
-  int t = (int)(2 * (r * ng)); /* quad 0 of band r holds the edge (r,0)-(r+1,0) */
+  int t = (int)(2 * (r0 * ng)); /* quad 0 of band r0 holds the edge (r0,0)-(r0+1,0) */
   unsigned code = tri_code(w, t);
   if (code == 0 || code == 7) {
     t++;
@@ -990,8 +1072,57 @@ static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_
     if (code == 0 || code == 7)
       return 0;
   }
-  if (walk(w, t, c) != TDS_OK)
+  const int je = exit_edge[code], A = w->tri[3 * t + je], B = w->tri[3 * t + (je == 2 ? 0 : je + 1)];
+  size_t need = ng * (2 * (rb - ra) + 3) + 4;
+  int ok = 1;
+  size_t c1 = w->ecap, c2 = w->ecap;
+  size_t c3 = w->ecap;
+  GROW(w->ea, c1, 2 * need, ok); /* (the second half: the turned list) */
+  GROW(w->eb, c2, 2 * need, ok);
+  GROW(w->et, c3, 2 * need, ok);
+  w->ecap = c1 < c2 ? (c1 < c3 ? c1 : c3) : (c2 < c3 ? c2 : c3);
+  if (!ok || (need > w->lcap && loop_reserve(w, need) != TDS_OK))
     return -1;
+  int *ea = w->ea, *eb = w->eb;
+  size_t n = 0, ek = r0;
+  const unsigned char *ty = &w->ttype[2 * (ra * ng)]; /* quad column q's type: ty[2 q] */
+  for (size_t k = 0; k <= ng; k++) {
+    size_t e = k < ng ? crossing_near(sd, ng, k, ek, ra, rb) : r0;
+    if (e == rb)
+      return 0;
+    if (k > 0) {
+      size_t n0 = n;
+      quad_column_edges(w, k - 1, ek, e, ea, eb, &n);
+      for (unsigned char u = ty[2 * (k - 1)]; n0 < n; n0++)
+        w->et[n0] = u;
+    }
+    if (k == ng)
+      break;
+    edge_push(sd, e * ng + k, (e + 1) * ng + k, ea, eb, &n);
+    w->et[n - 1] = ty[2 * (k == 0 ? ng - 1 : k - 1)];
+    ek = e;
+  }
+  size_t i0 = 0;
+  while (i0 < n && !(ea[i0] == A && eb[i0] == B))
+    i0++;
+  if (i0 == n) /* cannot happen: that edge is on the loop */
+    return 0;
+  /* in the walk's order from i0: forward, or backward when flipped (the
+   * segment into a point then being the one that left it) */
+  int *ta = ea + need, *tb = eb + need;
+  unsigned char *lt = w->lt;
+  const unsigned char *T = w->et;
+  if (!w->flipped)
+    for (size_t i = 0, j = i0; i < n; i++, j = j + 1 == n ? 0 : j + 1)
+      ta[i] = ea[j], tb[i] = eb[j], lt[i] = T[j];
+  else
+    for (size_t i = 0, j = i0; i < n; i++, j = j ? j - 1 : n - 1)
+      ta[i] = ea[j], tb[i] = eb[j], lt[i] = T[j + 1 == n ? 0 : j + 1];
+  cut_points(w, c, ta, tb, n, w->lp);
+  w->ln = n;
+  w->nl = 1;
+  w->ls[0] = 0;
+  w->ls[1] = n;
   *shortcut = 2;
   return 1;
 }
