@@ -990,11 +990,11 @@ static int one_loop_layout(const tds_wetted_ws *w, double c, int tie, size_t gfi
   return 1;
 }
 
-/* Cut points of edges ea[i] (+ end) - eb[i] into p[0 .. n-1]: cut_point's
+/* Cut points of edges ea[i] (+ end) - eb[i] into p[i st], st = 1 or -1: cut_point's
  * arithmetic, one point per lane (the loop vectorises with gathers; each
  * lane does the scalar operations in their order, so the same bits). */
 static void cut_points(const tds_wetted_ws *w, double c, const int *restrict ea,
-                       const int *restrict eb, size_t n, tds_pt *restrict p)
+                       const int *restrict eb, size_t n, tds_pt *restrict p, ptrdiff_t st)
 {
   const double *restrict D = w->D, *restrict X = w->rx, *restrict Y = w->ry, *restrict Z = w->rz;
   const double *r = w->f.r;
@@ -1007,8 +1007,9 @@ static void cut_points(const tds_wetted_ws *w, double c, const int *restrict ea,
     s = s < 0 ? 0 : s > 1 ? 1 : s;
     double x0 = X[a] + s * (X[b] - X[a]), x1 = Y[a] + s * (Y[b] - Y[a]),
            x2 = Z[a] + s * (Z[b] - Z[a]);
-    p[i].y = r3 * x0 + r4 * x1 + r5 * x2 + t1;
-    p[i].z = (r6 * x0 + r7 * x1 + r8 * x2 + t2) - hg;
+    tds_pt *q = p + (ptrdiff_t)i * st;
+    q->y = r3 * x0 + r4 * x1 + r5 * x2 + t1;
+    q->z = (r6 * x0 + r7 * x1 + r8 * x2 + t2) - hg;
   }
 }
 
@@ -1077,9 +1078,9 @@ static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_
   int ok = 1;
   size_t c1 = w->ecap, c2 = w->ecap;
   size_t c3 = w->ecap;
-  GROW(w->ea, c1, 2 * need, ok); /* (the second half: the turned list) */
-  GROW(w->eb, c2, 2 * need, ok);
-  GROW(w->et, c3, 2 * need, ok);
+  GROW(w->ea, c1, need, ok);
+  GROW(w->eb, c2, need, ok);
+  GROW(w->et, c3, need, ok);
   w->ecap = c1 < c2 ? (c1 < c3 ? c1 : c3) : (c2 < c3 ? c2 : c3);
   if (!ok || (need > w->lcap && loop_reserve(w, need) != TDS_OK))
     return -1;
@@ -1109,16 +1110,20 @@ static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_
     return 0;
   /* in the walk's order from i0: forward, or backward when flipped (the
    * segment into a point then being the one that left it) */
-  int *ta = ea + need, *tb = eb + need;
   unsigned char *lt = w->lt;
   const unsigned char *T = w->et;
-  if (!w->flipped)
-    for (size_t i = 0, j = i0; i < n; i++, j = j + 1 == n ? 0 : j + 1)
-      ta[i] = ea[j], tb[i] = eb[j], lt[i] = T[j];
-  else
-    for (size_t i = 0, j = i0; i < n; i++, j = j ? j - 1 : n - 1)
-      ta[i] = ea[j], tb[i] = eb[j], lt[i] = T[j + 1 == n ? 0 : j + 1];
-  cut_points(w, c, ta, tb, n, w->lp);
+  tds_pt *lp = w->lp;
+  if (!w->flipped) {
+    cut_points(w, c, ea + i0, eb + i0, n - i0, lp, 1);
+    cut_points(w, c, ea, eb, i0, lp + n - i0, 1);
+    memcpy(lt, T + i0, n - i0);
+    memcpy(lt + n - i0, T, i0);
+  } else {
+    cut_points(w, c, ea, eb, i0 + 1, lp + i0, -1);
+    cut_points(w, c, ea + i0 + 1, eb + i0 + 1, n - i0 - 1, lp + n - 1, -1);
+    for (size_t i = 0, j = i0 + 1 == n ? 0 : i0 + 1; i < n; i++, j = j ? j - 1 : n - 1)
+      lt[i] = T[j];
+  }
   w->ln = n;
   w->nl = 1;
   w->ls[0] = 0;
@@ -1377,41 +1382,48 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
     return TDS_OK;
   }
   int in = 0; /* inside an open arc */
-  size_t b = s0;
   if (!s->wave) {
     /* calm water: f = z is linear along an edge, one crossing at most;
-     * at most m points and m intercepts */
+     * at most m points and m intercepts.  From dry point s0 round to it:
+     * each arc is the intercept on the edge into the water, the wet run
+     * and the intercept on the edge out; its segment types are those of
+     * the edges into its points and out of its last (ty[b] of every edge
+     * a -> b with a wet end). */
     int ok = 1;
     GROW(w->ap, w->acap, w->an + 2 * m, ok);
     GROW(w->arcs, w->arccap, w->narc + m / 2 + 1, ok);
     if (!ok)
       return TDS_ENOMEM;
-    arc_rec *r = NULL;
-    for (size_t j = 1; j <= m; j++) {
-      size_t a = b;
-      b = a + 1 == m ? 0 : a + 1;
-      int wa = f[a] > 0, wb = f[b] > 0;
-      if (wa != wb) {
-        if (!wa) {
-          r = &w->arcs[w->narc++];
-          r->start = w->an, r->n = 0, r->seg = 0, r->area = 0, r->closed = 0;
-        }
-        w->ap[w->an++] = intercept(s, p[a], p[b], f[a], f[b]);
-        r->seg |= ty[b];
-        if (wa)
-          r->n = w->an - r->start;
-      } else if (wa) {
-        r->seg |= ty[b];
-      }
-      if (wb)
-        w->ap[w->an++] = p[b];
+    size_t i = 0; /* edges s0+i -> s0+i+1 (mod m) done */
+    size_t a = s0, b = s0 + 1 == m ? 0 : s0 + 1;
+#define NEXT() (a = b, b = b + 1 == m ? 0 : b + 1, i++)
+    while (i < m) {
+      while (i < m && !(f[b] > 0)) /* dry -> dry */
+        NEXT();
+      if (i == m)
+        break;
+      arc_rec *r = &w->arcs[w->narc++];
+      r->start = w->an, r->n = 0, r->area = 0, r->closed = 0;
+      tds_pt *o = w->ap + w->an;
+      *o++ = intercept(s, p[a], p[b], f[a], f[b]);
+      unsigned seg = 0;
+      do { /* into the water, then wet -> wet */
+        seg |= ty[b];
+        *o++ = p[b];
+        NEXT();
+      } while (f[b] > 0);
+      *o++ = intercept(s, p[a], p[b], f[a], f[b]); /* out (b is dry: s0 at the latest) */
+      r->seg = seg | ty[b];
+      NEXT();
+      w->an = (size_t)(o - w->ap);
+      r->n = w->an - r->start;
     }
+#undef NEXT
     return TDS_OK;
   }
   /* Wave: each edge is sampled so that no crest or trough between two
    * contour points is missed (a deck edge is one long segment); the walk
    * starts at a dry sample, which may lie inside an edge. */
-  (void)b;
   size_t e0 = m, k0 = 0;
   if (nwet < m) {
     e0 = s0 == 0 ? m - 1 : s0 - 1; /* the sample ending edge s0-1 = vertex s0 */
