@@ -1373,9 +1373,15 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
   size_t m = w->ls[l + 1] - w->ls[l];
   if (m < 2)
     return TDS_OK;
+  /* f = z in calm water.  Under the wave, |z_s| <= eta0, so a point
+   * deeper than eta0 is wet and one higher than eta0 dry: f = z stands in
+   * for its sign, the surface is evaluated for the points between, and
+   * the intercepts take exact values at both ends (fval again). */
   size_t nwet = 0, s0 = m;
+  const double band = s->wave ? s->eta0 : -1.0;
   for (size_t j = 0; j < m; j++) {
-    f[j] = fval(s, p[j]);
+    double z = p[j].z;
+    f[j] = z <= band && z >= -band ? fval(s, p[j]) : z;
     if (f[j] > 0)
       nwet++;
     else if (s0 == m)
@@ -1485,7 +1491,7 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
     double f1 = vert ? f[e1] : fval(s, q1);
     int w0 = f0 > 0, w1 = f1 > 0;
     if (w0 != w1) {
-      tds_pt x = intercept(s, q0, q1, f0, f1);
+      tds_pt x = intercept(s, q0, q1, fval(s, q0), fval(s, q1));
       if (!w0) {
         if (arc_open(w, 0) != TDS_OK)
           return TDS_ENOMEM;
