@@ -1028,34 +1028,50 @@ static void cut_points(const tds_wetted_ws *w, double c, const int *restrict ea,
   }
 }
 
-/* Edge a-b (opposite sides) appended to the edge list, + end first. */
-static inline void edge_push(const unsigned char *sd, size_t a, size_t b, int *ea, int *eb,
-                             size_t *n)
+/* The single loop's cut edges in ring order (see single_loop), + end
+ * first, and the type of the segment into each: column k's crossing (band
+ * e_k, crossing_near from e_k-1), then quad column k's cuts as quad_column
+ * makes them (from band e_k to e_k+1: each band's diagonal where its ends
+ * differ in side, the ring edges between), round to column 0 again (band
+ * r0).  Returns the count, 0 when a column does not cross. */
+static size_t loop_edges(const unsigned char *restrict sd, const unsigned char *restrict diag,
+                         const unsigned char *restrict ty, size_t ng, size_t ra, size_t rb,
+                         size_t r0, int *restrict ea, int *restrict eb, unsigned char *restrict et)
 {
-  ea[*n] = (int)(sd[a] ? a : b);
-  eb[*n] = (int)(sd[a] ? b : a);
-  (*n)++;
-}
-
-/* quad_column's edges (its order and orientation) appended to ea/eb. */
-static void quad_column_edges(const tds_wetted_ws *w, size_t q, size_t e, size_t f, int *ea,
-                              int *eb, size_t *n)
-{
-  const size_t ng = w->ng, q1 = q + 1 < ng ? q + 1 : 0;
-  const unsigned char *sd = w->side;
-  size_t r = e;
-  for (;;) {
-    size_t a = r * ng + q, b = (r + 1) * ng + q1;
-    if (w->diag[q])
-      a = r * ng + q1, b = (r + 1) * ng + q;
-    if (sd[a] != sd[b])
-      edge_push(sd, a, b, ea, eb, n);
-    if (r == f)
+  size_t n = 0, ek = r0;
+#define PUSH(a_, b_, t_)                                                                          \
+  do {                                                                                           \
+    size_t pa = (a_), pb = (b_);                                                                 \
+    int plus = sd[pa];                                                                           \
+    ea[n] = (int)(plus ? pa : pb), eb[n] = (int)(plus ? pb : pa), et[n] = (t_);                 \
+    n++;                                                                                         \
+  } while (0)
+  for (size_t k = 0; k <= ng; k++) {
+    size_t e = k < ng ? crossing_near(sd, ng, k, ek, ra, rb) : r0;
+    if (e == rb)
+      return 0;
+    if (k > 0) { /* quad column q = k - 1, bands ek .. e */
+      const size_t q = k - 1, q1 = k < ng ? k : 0;
+      const unsigned char u = ty[2 * q];
+      const int dg = diag[q];
+      for (size_t r = ek;;) {
+        size_t da = r * ng + (dg ? q1 : q), db = (r + 1) * ng + (dg ? q : q1); /* the diagonal */
+        if (sd[da] != sd[db])
+          PUSH(da, db, u);
+        if (r == e)
+          break;
+        size_t rr = e > ek ? r + 1 : r; /* the ring edge into the next band */
+        PUSH(rr * ng + q, rr * ng + q1, u);
+        r = e > ek ? r + 1 : r - 1;
+      }
+    }
+    if (k == ng)
       break;
-    size_t rr = f > e ? r + 1 : r;
-    edge_push(sd, rr * ng + q, rr * ng + q1, ea, eb, n);
-    r = f > e ? r + 1 : r - 1;
+    PUSH(e * ng + k, (e + 1) * ng + k, ty[2 * (k == 0 ? ng - 1 : k - 1)]);
+    ek = e;
   }
+#undef PUSH
+  return n;
 }
 
 /* The one loop of one_loop_layout, without the search for other loops
@@ -1100,24 +1116,10 @@ static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_
   if (!ok || (need > w->lcap && loop_reserve(w, need) != TDS_OK))
     return -1;
   int *ea = w->ea, *eb = w->eb;
-  size_t n = 0, ek = r0;
-  const unsigned char *ty = &w->ttype[2 * (ra * ng)]; /* quad column q's type: ty[2 q] */
-  for (size_t k = 0; k <= ng; k++) {
-    size_t e = k < ng ? crossing_near(sd, ng, k, ek, ra, rb) : r0;
-    if (e == rb)
-      return 0;
-    if (k > 0) {
-      size_t n0 = n;
-      quad_column_edges(w, k - 1, ek, e, ea, eb, &n);
-      for (unsigned char u = ty[2 * (k - 1)]; n0 < n; n0++)
-        w->et[n0] = u;
-    }
-    if (k == ng)
-      break;
-    edge_push(sd, e * ng + k, (e + 1) * ng + k, ea, eb, &n);
-    w->et[n - 1] = ty[2 * (k == 0 ? ng - 1 : k - 1)];
-    ek = e;
-  }
+  /* quad column q's type: ttype of its triangles, ty[2 q] */
+  size_t n = loop_edges(sd, w->diag, &w->ttype[2 * (ra * ng)], ng, ra, rb, r0, ea, eb, w->et);
+  if (n == 0)
+    return 0;
   size_t i0 = 0;
   while (i0 < n && !(ea[i0] == A && eb[i0] == B))
     i0++;
