@@ -1522,7 +1522,7 @@ static double shoelace(const tds_pt *p, size_t n)
 {
   double s = 0;
   for (size_t i = 0; i < n; i++) {
-    const tds_pt *u = &p[i], *v = &p[(i + 1) % n];
+    const tds_pt *u = &p[i], *v = &p[i + 1 < n ? i + 1 : 0];
     s += u->y * v->z - v->y * u->z;
   }
   return 0.5 * s;
@@ -1579,7 +1579,7 @@ static void contour_moments(const tds_pt *p, size_t n, const surface *s, double 
   double sa = 0, sy = 0, sz = 0;
   size_t last = s->wave ? n - 1 : n; /* calm: the closing chord is a polygon edge */
   for (size_t i = 0; i < last; i++) {
-    const tds_pt *u = &p[i], *v = &p[(i + 1) % n];
+    const tds_pt *u = &p[i], *v = &p[i + 1 < n ? i + 1 : 0];
     double c = u->y * v->z - v->y * u->z;
     sa += c, sy += (u->y + v->y) * c, sz += (u->z + v->z) * c;
   }
@@ -1994,8 +1994,13 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
       if (src[i].z < src[top].z || (src[i].z == src[top].z && src[i].y < src[top].y))
         top = i;
     int rev = shoelace(src, n) > 0;
-    for (size_t i = 0; i < n; i++)
-      out->p[i] = src[rev ? (top + n - i) % n : (top + i) % n];
+    if (!rev) { /* src[top], src[top+1], ... round */
+      memcpy(out->p, src + top, (n - top) * sizeof *src);
+      memcpy(out->p + n - top, src, top * sizeof *src);
+    } else { /* src[top], src[top-1], ... round */
+      for (size_t i = 0, j = top; i < n; i++, j = j ? j - 1 : n - 1)
+        out->p[i] = src[j];
+    }
   }
   int closed = r->closed;
   if (clean_reserve(w, n) != TDS_OK)
