@@ -83,6 +83,8 @@ struct tds_wetted_ws {
   size_t ln, lcap;
   int *ea, *eb;      /* single_loop: the cut edges, + end first, in ring order */
   unsigned char *et; /* and the type of the segment into each */
+  int *ecol;         /* and the band where each column crosses */
+  size_t ecolcap;
   unsigned char *cok; /* clean's scratch */
   size_t *ckid;
   size_t ccap;
@@ -566,6 +568,7 @@ void tds_wetted_ws_free(tds_wetted_ws *w)
   free(w->eb);
   free(w->et);
   free(w->cok);
+  free(w->ecol);
   free(w->ckid);
   free(w->ls);
   free(w->ap);
@@ -917,23 +920,6 @@ static size_t column_crossing(const unsigned char *sd, size_t ng, size_t k, size
   return e;
 }
 
-/* column_crossing's answer (the one fall along column k, rings ra .. rb)
- * searched from ring e0 (a neighbour column's), up or down by the side of
- * ring e0: the same band, as the sides fall once. */
-static size_t crossing_near(const unsigned char *sd, size_t ng, size_t k, size_t e0, size_t ra,
-                            size_t rb)
-{
-  size_t e = e0;
-  if (sd[e * ng + k]) {
-    while (e < rb && sd[(e + 1) * ng + k])
-      e++;
-    return e; /* (rb: no fall) */
-  }
-  while (e > ra && !sd[e * ng + k])
-    e--;
-  return sd[e * ng + k] ? e : rb;
-}
-
 /* The cut through quad column q (columns q and q1 = q + 1 mod ng) from
  * band e, where column q crosses, to band f, where column q1 does: in
  * each band, the diagonal where its ends differ in side, then the ring
@@ -1029,16 +1015,16 @@ static void cut_points(const tds_wetted_ws *w, double c, const int *restrict ea,
 }
 
 /* The single loop's cut edges in ring order (see single_loop), + end
- * first, and the type of the segment into each: column k's crossing (band
- * e_k, crossing_near from e_k-1), then quad column k's cuts as quad_column
- * makes them (from band e_k to e_k+1: each band's diagonal where its ends
- * differ in side, the ring edges between), round to column 0 again (band
- * r0).  Returns the count, 0 when a column does not cross. */
+ * first, and the type of the segment into each: column k's crossing (in
+ * band ec[k]), then quad column k's cuts as quad_column makes them (from
+ * band ec[k] to ec[k+1]: each band's diagonal where its ends differ in
+ * side, the ring edges between), round to column 0 again.  Returns the
+ * count. */
 static size_t loop_edges(const unsigned char *restrict sd, const unsigned char *restrict diag,
-                         const unsigned char *restrict ty, size_t ng, size_t ra, size_t rb,
-                         size_t r0, int *restrict ea, int *restrict eb, unsigned char *restrict et)
+                         const unsigned char *restrict ty, size_t ng, const int *restrict ec,
+                         int *restrict ea, int *restrict eb, unsigned char *restrict et)
 {
-  size_t n = 0, ek = r0;
+  size_t n = 0, ek = (size_t)ec[0];
 #define PUSH(a_, b_, t_)                                                                          \
   do {                                                                                           \
     size_t pa = (a_), pb = (b_);                                                                 \
@@ -1047,9 +1033,7 @@ static size_t loop_edges(const unsigned char *restrict sd, const unsigned char *
     n++;                                                                                         \
   } while (0)
   for (size_t k = 0; k <= ng; k++) {
-    size_t e = k < ng ? crossing_near(sd, ng, k, ek, ra, rb) : r0;
-    if (e == rb)
-      return 0;
+    size_t e = (size_t)ec[k < ng ? k : 0];
     if (k > 0) { /* quad column q = k - 1, bands ek .. e */
       const size_t q = k - 1, q1 = k < ng ? k : 0;
       const unsigned char u = ty[2 * q];
@@ -1093,9 +1077,22 @@ static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_
   const unsigned char *sd = w->side;
   const size_t ra = gfirst - 1, rb = glast, ng = w->ng;
   /* the walk's first point: the exit edge of quad 0's first cut triangle */
-  size_t r0 = column_crossing(sd, ng, 0, ra, rb);
-  if (r0 == rb)
-    return 0;
+  /* the band where each column crosses: its sides fall once over rings
+   * ra .. rb (one_loop_layout), so after its + rings */
+  int ok = 1;
+  GROW(w->ecol, w->ecolcap, ng, ok);
+  if (!ok)
+    return -1;
+  int *restrict ec = w->ecol;
+  for (size_t k = 0; k < ng; k++)
+    ec[k] = (int)ra - 1;
+  for (size_t r = ra; r <= rb; r++)
+    for (size_t k = 0; k < ng; k++)
+      ec[k] += sd[r * ng + k];
+  for (size_t k = 0; k < ng; k++)
+    if (ec[k] < (int)ra || ec[k] >= (int)rb) /* a column wholly + or - */
+      return 0;
+  size_t r0 = (size_t)ec[0];
   int t = (int)(2 * (r0 * ng)); /* quad 0 of band r0 holds the edge (r0,0)-(r0+1,0) */
   unsigned code = tri_code(w, t);
   if (code == 0 || code == 7) {
@@ -1106,7 +1103,7 @@ static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_
   }
   const int je = exit_edge[code], A = w->tri[3 * t + je], B = w->tri[3 * t + (je == 2 ? 0 : je + 1)];
   size_t need = ng * (2 * (rb - ra) + 3) + 4;
-  int ok = 1;
+  ok = 1;
   size_t c1 = w->ecap, c2 = w->ecap;
   size_t c3 = w->ecap;
   GROW(w->ea, c1, need, ok);
@@ -1117,9 +1114,7 @@ static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_
     return -1;
   int *ea = w->ea, *eb = w->eb;
   /* quad column q's type: ttype of its triangles, ty[2 q] */
-  size_t n = loop_edges(sd, w->diag, &w->ttype[2 * (ra * ng)], ng, ra, rb, r0, ea, eb, w->et);
-  if (n == 0)
-    return 0;
+  size_t n = loop_edges(sd, w->diag, &w->ttype[2 * (ra * ng)], ng, ec, ea, eb, w->et);
   size_t i0 = 0;
   while (i0 < n && !(ea[i0] == A && eb[i0] == B))
     i0++;
