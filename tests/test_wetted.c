@@ -1347,6 +1347,103 @@ static void test_rings(const char *path)
   route_pair_close(&rp);
 }
 
+/* Sections of two workspaces at xi equal bit for bit (points, flags, all
+ * properties, pieces, loops) wherever the first took shortcut `route`;
+ * counted in *taken, a difference clears *same. */
+static void route_same(tds_wetted_ws *w1, tds_wetted_ws *w2, const double xi[6], const tds_wave *wv,
+                       double t, int route, int *taken, int *same)
+{
+  const tds_section *s1, *s2;
+  const tds_wetted_info *i1, *i2;
+  tds_error e;
+  tds_wetted_sections(w1, xi, wv, t, &s1, NULL, &i1, &e);
+  tds_wetted_sections(w2, xi, wv, t, &s2, NULL, &i2, &e);
+  for (size_t i = 0; i < tds_wetted_nsections(w1); i++) {
+    if (i1[i].shortcut != route)
+      continue;
+    (*taken)++;
+    if (s1[i].n != s2[i].n || s1[i].flags != s2[i].flags || i1[i].pieces != i2[i].pieces ||
+        i1[i].loops != i2[i].loops ||
+        memcmp(&i1[i].props, &i2[i].props, sizeof i1[i].props) != 0 ||
+        memcmp(&i1[i].area_dropped, &i2[i].area_dropped, sizeof(double)) != 0 ||
+        (s1[i].n && memcmp(s1[i].p, s2[i].p, s1[i].n * sizeof *s1[i].p) != 0))
+      *same = 0;
+  }
+}
+
+/* The single-loop route (shortcut 2: the loop found from the ring-band
+ * layout, its cut points in one vector pass) against the general walk,
+ * bit for bit: roll -40..40, pitch -12..12, yaw -24..24 with heave, in calm
+ * water and under a wave at 135 deg (L/40); and the same on the hull's
+ * mirror image stored the other way round (y -> -y, triangles (a,c,b):
+ * the walk then runs against the ring order, the route's other branch). */
+static void single_sweep(tds_wetted_ws *w1, tds_wetted_ws *w2, double L, double T, int *taken,
+                         int *same)
+{
+  tds_error e;
+  tds_wave wv;
+  tds_wave_init(&wv, L / 40, sqrt(9.81 * 2 * TDS_PI / L), 0.75 * TDS_PI, 0.4, 9.81, &e);
+  int n = 0;
+  for (int r = -40; r <= 40; r += 10)
+    for (int p = -12; p <= 12; p += 6)
+      for (int y = -24; y <= 24; y += 12) {
+        double xi[6];
+        deg(xi, 0, 0.002 * L * (n % 3 - 1), 0.15 * T * (n % 5 - 2), r, p, y);
+        route_same(w1, w2, xi, n % 4 == 0 ? &wv : NULL, 0.11 * n, 2, taken, same);
+        n++;
+      }
+}
+
+static void test_single(const char *path)
+{
+  route_pair rp;
+  if (!route_pair_open(path, "wetted-single-000", &rp))
+    return;
+  int taken = 0, same = 1, ftaken = 0, fsame = 1;
+  single_sweep(rp.w, rp.w2, rp.L, rp.T, &taken, &same);
+  /* the mirror image, triangles the other way round */
+  const tds_mesh *m = tds_hull_mesh(rp.h);
+  double *xyz = malloc(3 * m->nvert * sizeof *xyz);
+  int *tri = malloc(3 * m->ntri * sizeof *tri);
+  const tds_loading *ld = tds_hull_loading(rp.h);
+  double xs[64];
+  size_t ns = rp.ns < 64 ? rp.ns : 64;
+  for (size_t i = 0; i < ns; i++)
+    xs[i] = tds_hull_section_x(rp.h, i) - ld->lcg;
+  tds_wetted_ws *f1 = NULL, *f2 = NULL;
+  if (xyz && tri) {
+    for (size_t v = 0; v < m->nvert; v++)
+      xyz[3 * v] = m->xyz[3 * v], xyz[3 * v + 1] = -m->xyz[3 * v + 1], xyz[3 * v + 2] = m->xyz[3 * v + 2];
+    for (size_t t = 0; t < m->ntri; t++)
+      tri[3 * t] = m->tri[3 * t], tri[3 * t + 1] = m->tri[3 * t + 2], tri[3 * t + 2] = m->tri[3 * t + 1];
+    tds_mesh mm = *m;
+    mm.xyz = xyz, mm.tri = tri, mm.tri_pre = NULL;
+    tds_wetted_geom g = {&mm, ns, xs, ld->kg - ld->draught, ld->lcg, rp.L};
+    tds_error e;
+    if (tds_wetted_ws_create(&g, &f1, &e) == TDS_OK && tds_wetted_ws_create(&g, &f2, &e) == TDS_OK) {
+      tds_wetted_opts o;
+      tds_wetted_opts_default(&o);
+      o.walk_only = 1;
+      tds_wetted_set_opts(f2, &o);
+      single_sweep(f1, f2, rp.L, rp.T, &ftaken, &fsame);
+    }
+  }
+  char id[64];
+  snprintf(id, sizeof id, "wetted-single-%s-1", hull_tag(path));
+  check_true(id, same && taken > 1000,
+             "%s: single-loop route (%d sections, roll/pitch/yaw/heave, calm and wave) = general walk bit for bit",
+             path, taken);
+  id[strlen(id) - 1] = '2';
+  check_true(id, fsame && ftaken > 1000,
+             "%s, mirror image stored the other way round: single-loop route (%d sections) = general walk bit for bit",
+             path, ftaken);
+  tds_wetted_ws_free(f1);
+  tds_wetted_ws_free(f2);
+  free(xyz);
+  free(tri);
+  route_pair_close(&rp);
+}
+
 /* Two section arrays equal bit for bit (points, flags). */
 static int same_sections(const tds_section *a, const tds_section *b, size_t n)
 {
@@ -1447,6 +1544,9 @@ int main(void)
   test_rings("hulls/box.hull");
   test_rings("hulls/wigley.hull");
   test_rings("hulls/series60.hull");
+  test_single("hulls/box.hull");
+  test_single("hulls/wigley.hull");
+  test_single("hulls/series60.hull");
   test_isa();
   return check_summary();
 }
