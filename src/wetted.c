@@ -1067,7 +1067,8 @@ static size_t loop_edges(const unsigned char *restrict sd, const unsigned char *
  * round, or the other way when the triangles are stored flipped, and
  * starts at its first triangle's exit edge: the list is turned to start
  * there.  The segment into a point lies in the quad column before it (its
- * type).  Returns 1 (loop in lp/lt), -1 out of memory, 0 to fall back to
+ * type).  The cut points are made last, in one pass over the edge list
+ * (cut_points).  Returns 1 (loop in lp/lt), -1 out of memory, 0 to fall back to
  * the search. */
 static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_t glast, size_t nbox,
                        int *shortcut)
@@ -1076,7 +1077,6 @@ static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_
     return 0;
   const unsigned char *sd = w->side;
   const size_t ra = gfirst - 1, rb = glast, ng = w->ng;
-  /* the walk's first point: the exit edge of quad 0's first cut triangle */
   /* the band where each column crosses: its sides fall once over rings
    * ra .. rb (one_loop_layout), so after its + rings */
   int ok = 1;
@@ -1092,6 +1092,7 @@ static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_
   for (size_t k = 0; k < ng; k++)
     if (ec[k] < (int)ra || ec[k] >= (int)rb) /* a column wholly + or - */
       return 0;
+  /* the walk's first point: the exit edge of quad 0's first cut triangle */
   size_t r0 = (size_t)ec[0];
   int t = (int)(2 * (r0 * ng)); /* quad 0 of band r0 holds the edge (r0,0)-(r0+1,0) */
   unsigned code = tri_code(w, t);
