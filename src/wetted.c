@@ -902,51 +902,6 @@ static long find_band(const tds_wetted_ws *w, double c, int tie)
   return r;
 }
 
-/* The cut of edge a-b (opposite sides) in the section plane, interpolated
- * from its + end as the walk does (the side array oriented the edge). */
-static tds_pt edge_cut(const tds_wetted_ws *w, size_t a, size_t b, double c)
-{
-  return w->side[a] ? cut_point(w, a, b, c) : cut_point(w, b, a, c);
-}
-
-/* Ring-band layout, sides falling at most once along each column
- * (one_loop_layout): the ring interval e (rings e, e+1) where column k
- * crosses, ra <= e < rb, or rb if it does not. */
-static size_t column_crossing(const unsigned char *sd, size_t ng, size_t k, size_t ra, size_t rb)
-{
-  size_t e = ra;
-  while (e < rb && !(sd[e * ng + k] && !sd[(e + 1) * ng + k]))
-    e++;
-  return e;
-}
-
-/* The cut through quad column q (columns q and q1 = q + 1 mod ng) from
- * band e, where column q crosses, to band f, where column q1 does: in
- * each band, the diagonal where its ends differ in side, then the ring
- * edge into the next band (the cut crosses each quad once: along a
- * column the sides fall only once).  Appended to P (the crossings of the
- * columns themselves not included); returns the count. */
-static size_t quad_column(const tds_wetted_ws *w, double c, size_t q, size_t e, size_t f,
-                          tds_pt *P)
-{
-  const size_t ng = w->ng, q1 = q + 1 < ng ? q + 1 : 0;
-  const unsigned char *sd = w->side;
-  size_t n = 0, r = e;
-  for (;;) {
-    size_t a = r * ng + q, b = (r + 1) * ng + q1; /* diagonal, type 0 */
-    if (w->diag[q])
-      a = r * ng + q1, b = (r + 1) * ng + q;
-    if (sd[a] != sd[b])
-      P[n++] = edge_cut(w, a, b, c);
-    if (r == f)
-      break;
-    size_t rr = f > e ? r + 1 : r; /* the ring edge into the next band */
-    P[n++] = edge_cut(w, rr * ng + q, rr * ng + q1, c);
-    r = f > e ? r + 1 : r - 1;
-  }
-  return n;
-}
-
 /* One loop for sure?  With the ring layout: when the groups the plane can
  * reach are consecutive ring bands (no cap), every ring ahead of them is
  * wholly +, every ring behind wholly -, the caps on those sides, and along
@@ -1014,15 +969,55 @@ static void cut_points(const tds_wetted_ws *w, double c, const int *restrict ea,
   }
 }
 
+/* Room for need cut edges and loop points. */
+static int edges_reserve(tds_wetted_ws *w, size_t need)
+{
+  int ok = 1;
+  size_t c1 = w->ecap, c2 = w->ecap, c3 = w->ecap;
+  GROW(w->ea, c1, need, ok);
+  GROW(w->eb, c2, need, ok);
+  GROW(w->et, c3, need, ok);
+  w->ecap = c1 < c2 ? (c1 < c3 ? c1 : c3) : (c2 < c3 ? c2 : c3);
+  if (!ok || (need > w->lcap && loop_reserve(w, need) != TDS_OK))
+    return TDS_ENOMEM;
+  return TDS_OK;
+}
+
+/* The band where each of columns 0 .. kn-1 crosses, into w->ecol: its
+ * sides fall once over rings ra .. rb (one_loop_layout), so it crosses
+ * after its + rings.  NULL when a column is wholly + or - (or out of
+ * memory: the callers then take the general route). */
+static const int *column_bands(tds_wetted_ws *w, size_t ra, size_t rb, size_t kn)
+{
+  int ok = 1;
+  GROW(w->ecol, w->ecolcap, kn, ok);
+  if (!ok)
+    return NULL;
+  const size_t ng = w->ng;
+  const unsigned char *restrict sd = w->side;
+  int *restrict ec = w->ecol;
+  for (size_t k = 0; k < kn; k++)
+    ec[k] = (int)ra - 1;
+  for (size_t r = ra; r <= rb; r++)
+    for (size_t k = 0; k < kn; k++)
+      ec[k] += sd[r * ng + k];
+  for (size_t k = 0; k < kn; k++)
+    if (ec[k] < (int)ra || ec[k] >= (int)rb)
+      return NULL;
+  return ec;
+}
+
 /* The single loop's cut edges in ring order (see single_loop), + end
  * first, and the type of the segment into each: column k's crossing (in
- * band ec[k]), then quad column k's cuts as quad_column makes them (from
- * band ec[k] to ec[k+1]: each band's diagonal where its ends differ in
- * side, the ring edges between), round to column 0 again.  Returns the
- * count. */
+ * band ec[k]), then quad column k's cuts (from band ec[k] to ec[k+1]:
+ * each band's diagonal where its ends differ in side, the ring edges
+ * between; the cut crosses each quad once, as along a column the sides
+ * fall only once), columns 0 .. kn-1, and round to column 0 again when
+ * wrap.  Returns the count. */
 static size_t loop_edges(const unsigned char *restrict sd, const unsigned char *restrict diag,
-                         const unsigned char *restrict ty, size_t ng, const int *restrict ec,
-                         int *restrict ea, int *restrict eb, unsigned char *restrict et)
+                         const unsigned char *restrict ty, size_t ng, size_t kn, int wrap,
+                         const int *restrict ec, int *restrict ea, int *restrict eb,
+                         unsigned char *restrict et)
 {
   size_t n = 0, ek = (size_t)ec[0];
 #define PUSH(a_, b_, t_)                                                                          \
@@ -1032,8 +1027,8 @@ static size_t loop_edges(const unsigned char *restrict sd, const unsigned char *
     ea[n] = (int)(plus ? pa : pb), eb[n] = (int)(plus ? pb : pa), et[n] = (t_);                 \
     n++;                                                                                         \
   } while (0)
-  for (size_t k = 0; k <= ng; k++) {
-    size_t e = (size_t)ec[k < ng ? k : 0];
+  for (size_t k = 0; k < kn + (wrap ? 1 : 0); k++) {
+    size_t e = (size_t)ec[k < kn ? k : 0];
     if (k > 0) { /* quad column q = k - 1, bands ek .. e */
       const size_t q = k - 1, q1 = k < ng ? k : 0;
       const unsigned char u = ty[2 * q];
@@ -1049,7 +1044,7 @@ static size_t loop_edges(const unsigned char *restrict sd, const unsigned char *
         r = e > ek ? r + 1 : r - 1;
       }
     }
-    if (k == ng)
+    if (k == kn)
       break;
     PUSH(e * ng + k, (e + 1) * ng + k, ty[2 * (k == 0 ? ng - 1 : k - 1)]);
     ek = e;
@@ -1062,7 +1057,7 @@ static size_t loop_edges(const unsigned char *restrict sd, const unsigned char *
  * (*shortcut = 2): what the walk from quad 0 of the band where column 0
  * crosses gives, the same points in the same order, found from the
  * layout instead of triangle by triangle.  In ring order the loop is
- * column 0's crossing, quad column 0's cuts (quad_column), column 1's
+ * column 0's crossing, quad column 0's cuts (loop_edges), column 1's
  * crossing, ..., quad column ng-1's (the deck); the walk runs that way
  * round, or the other way when the triangles are stored flipped, and
  * starts at its first triangle's exit edge: the list is turned to start
@@ -1077,21 +1072,9 @@ static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_
     return 0;
   const unsigned char *sd = w->side;
   const size_t ra = gfirst - 1, rb = glast, ng = w->ng;
-  /* the band where each column crosses: its sides fall once over rings
-   * ra .. rb (one_loop_layout), so after its + rings */
-  int ok = 1;
-  GROW(w->ecol, w->ecolcap, ng, ok);
-  if (!ok)
-    return -1;
-  int *restrict ec = w->ecol;
-  for (size_t k = 0; k < ng; k++)
-    ec[k] = (int)ra - 1;
-  for (size_t r = ra; r <= rb; r++)
-    for (size_t k = 0; k < ng; k++)
-      ec[k] += sd[r * ng + k];
-  for (size_t k = 0; k < ng; k++)
-    if (ec[k] < (int)ra || ec[k] >= (int)rb) /* a column wholly + or - */
-      return 0;
+  const int *ec = column_bands(w, ra, rb, ng);
+  if (!ec)
+    return 0;
   /* the walk's first point: the exit edge of quad 0's first cut triangle */
   size_t r0 = (size_t)ec[0];
   int t = (int)(2 * (r0 * ng)); /* quad 0 of band r0 holds the edge (r0,0)-(r0+1,0) */
@@ -1104,18 +1087,11 @@ static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_
   }
   const int je = exit_edge[code], A = w->tri[3 * t + je], B = w->tri[3 * t + (je == 2 ? 0 : je + 1)];
   size_t need = ng * (2 * (rb - ra) + 3) + 4;
-  ok = 1;
-  size_t c1 = w->ecap, c2 = w->ecap;
-  size_t c3 = w->ecap;
-  GROW(w->ea, c1, need, ok);
-  GROW(w->eb, c2, need, ok);
-  GROW(w->et, c3, need, ok);
-  w->ecap = c1 < c2 ? (c1 < c3 ? c1 : c3) : (c2 < c3 ? c2 : c3);
-  if (!ok || (need > w->lcap && loop_reserve(w, need) != TDS_OK))
+  if (edges_reserve(w, need) != TDS_OK)
     return -1;
   int *ea = w->ea, *eb = w->eb;
   /* quad column q's type: ttype of its triangles, ty[2 q] */
-  size_t n = loop_edges(sd, w->diag, &w->ttype[2 * (ra * ng)], ng, ec, ea, eb, w->et);
+  size_t n = loop_edges(sd, w->diag, &w->ttype[2 * (ra * ng)], ng, ng, 1, ec, ea, eb, w->et);
   size_t i0 = 0;
   while (i0 < n && !(ea[i0] == A && eb[i0] == B))
     i0++;
@@ -1805,31 +1781,29 @@ static int mirror_arc(tds_wetted_ws *w, double c, int tie, double zs)
     return 0;
   const size_t ra = gfirst - 1, rb = glast;
   {
-    const double lo = c - w->eps, hi = c + w->eps, *N = w->N, *x = w->xyz;
+    const double lo = c - w->eps, hi = c + w->eps, n0 = w->N[0], n1 = w->N[1], n2 = w->N[2];
+    const double *restrict X = w->rx, *restrict Y = w->ry, *restrict Z = w->rz;
+    double *restrict D = w->D;
+    unsigned char *restrict sd = w->side;
     for (size_t r = ra; r <= rb; r++)
       for (size_t v = r * ng; v < r * ng + nw; v++) {
-        double d = N[0] * x[3 * v] + N[1] * x[3 * v + 1] + N[2] * x[3 * v + 2];
-        w->D[v] = d;
-        w->side[v] = d > hi || (tie && d >= lo);
+        double d = n0 * X[v] + n1 * Y[v] + n2 * Z[v];
+        D[v] = d;
+        sd[v] = d > hi || (tie && d >= lo);
       }
   }
   if (!one_loop_layout(w, c, tie, gfirst, glast, nbox, nw, NULL))
     return 0;
-  const unsigned char *sd = w->side;
+  const int *ec = column_bands(w, ra, rb, nw);
+  if (!ec)
+    return 0;
   size_t need = nw * (2 * (rb - ra) + 3) + 4;
-  if (need > w->lcap && loop_reserve(w, need) != TDS_OK)
+  if (edges_reserve(w, need) != TDS_OK)
     return -1;
+  size_t h = loop_edges(w->side, w->diag, &w->ttype[2 * (ra * ng)], ng, nw, 0, ec, w->ea, w->eb,
+                        w->et);
   tds_pt *H = w->lp;
-  size_t h = 0, ek = 0;
-  for (size_t k = 0; k < nw; k++) { /* column k, after quad column k-1 */
-    size_t e = column_crossing(sd, ng, k, ra, rb);
-    if (e == rb)
-      return 0;
-    if (k > 0)
-      h += quad_column(w, c, k - 1, ek, e, H + h);
-    H[h++] = edge_cut(w, e * ng + k, (e + 1) * ng + k, c);
-    ek = e;
-  }
+  cut_points(w, c, w->ea, w->eb, h, H, 1);
   return mirror_wet(w, H, h, zs);
 }
 
