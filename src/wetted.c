@@ -1033,20 +1033,27 @@ static size_t loop_edges(const unsigned char *restrict sd, const unsigned char *
       const size_t q = k - 1, q1 = k < ng ? k : 0;
       const unsigned char u = ty[2 * q];
       const int dg = diag[q];
-      for (size_t r = ek;;) {
-        size_t da = r * ng + (dg ? q1 : q), db = (r + 1) * ng + (dg ? q : q1); /* the diagonal */
-        if (sd[da] != sd[db])
-          PUSH(da, db, u);
-        if (r == e)
-          break;
-        size_t rr = e > ek ? r + 1 : r; /* the ring edge into the next band */
-        PUSH(rr * ng + q, rr * ng + q1, u);
-        r = e > ek ? r + 1 : r - 1;
+      if (e == ek) { /* the common case: ring e is + at both columns, ring e+1 - */
+        ea[n] = (int)(e * ng + (dg ? q1 : q)), eb[n] = (int)((e + 1) * ng + (dg ? q : q1));
+        et[n++] = u;
+      } else {
+        for (size_t r = ek;;) {
+          size_t da = r * ng + (dg ? q1 : q), db = (r + 1) * ng + (dg ? q : q1); /* the diagonal */
+          if (sd[da] != sd[db])
+            PUSH(da, db, u);
+          if (r == e)
+            break;
+          size_t rr = e > ek ? r + 1 : r; /* the ring edge into the next band */
+          PUSH(rr * ng + q, rr * ng + q1, u);
+          r = e > ek ? r + 1 : r - 1;
+        }
       }
     }
     if (k == kn)
       break;
-    PUSH(e * ng + k, (e + 1) * ng + k, ty[2 * (k == 0 ? ng - 1 : k - 1)]);
+    /* column k's crossing: ring e is its last + ring */
+    ea[n] = (int)(e * ng + k), eb[n] = (int)((e + 1) * ng + k);
+    et[n++] = ty[2 * (k == 0 ? ng - 1 : k - 1)];
     ek = e;
   }
 #undef PUSH
