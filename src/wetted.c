@@ -83,6 +83,7 @@ struct tds_wetted_ws {
   size_t ln, lcap;
   int *ea, *eb;      /* single_loop: the cut edges, + end first, in ring order */
   unsigned char *et; /* and the type of the segment into each */
+  tds_pt *rp;        /* and its points in ring order */
   int *ecol;         /* and the band where each column crosses */
   size_t ecolcap;
   unsigned char *cok; /* clean's scratch */
@@ -567,6 +568,7 @@ void tds_wetted_ws_free(tds_wetted_ws *w)
   free(w->ea);
   free(w->eb);
   free(w->et);
+  free(w->rp);
   free(w->cok);
   free(w->ecol);
   free(w->ckid);
@@ -969,15 +971,46 @@ static void cut_points(const tds_wetted_ws *w, double c, const int *restrict ea,
   }
 }
 
+/* Cut points of a run of quad columns that each stay in one band: for
+ * i < len, the column edge (ac + i, ac + i + ng) into p[2 i] and the
+ * diagonal (ad + i, bd + i) into p[2 i + 1], + ends first; cut_points'
+ * arithmetic, along the coordinate arrays at unit stride. */
+static void cut_run(const tds_wetted_ws *w, double c, size_t ac, size_t ad, size_t bd, size_t len,
+                    tds_pt *restrict p)
+{
+  const double *restrict D = w->D, *restrict X = w->rx, *restrict Y = w->ry, *restrict Z = w->rz;
+  const double *r = w->f.r;
+  const double r3 = r[3], r4 = r[4], r5 = r[5], t1 = w->f.t[1];
+  const double r6 = r[6], r7 = r[7], r8 = r[8], t2 = w->f.t[2], hg = w->h_g;
+  const size_t bc = ac + w->ng;
+#define CUT(a, b, q)                                                                              \
+  do {                                                                                            \
+    double da = D[a] - c, db = D[b] - c;                                                          \
+    double s = da / (da - db);                                                                    \
+    s = s < 0 ? 0 : s > 1 ? 1 : s;                                                                \
+    double x0 = X[a] + s * (X[b] - X[a]), x1 = Y[a] + s * (Y[b] - Y[a]),                          \
+           x2 = Z[a] + s * (Z[b] - Z[a]);                                                         \
+    (q).y = r3 * x0 + r4 * x1 + r5 * x2 + t1;                                                     \
+    (q).z = (r6 * x0 + r7 * x1 + r8 * x2 + t2) - hg;                                              \
+  } while (0)
+  for (size_t i = 0; i < len; i++) {
+    CUT(ac + i, bc + i, p[2 * i]);
+    CUT(ad + i, bd + i, p[2 * i + 1]);
+  }
+#undef CUT
+}
+
 /* Room for need cut edges and loop points. */
 static int edges_reserve(tds_wetted_ws *w, size_t need)
 {
   int ok = 1;
-  size_t c1 = w->ecap, c2 = w->ecap, c3 = w->ecap;
+  size_t c1 = w->ecap, c2 = w->ecap, c3 = w->ecap, c4 = w->ecap;
   GROW(w->ea, c1, need, ok);
   GROW(w->eb, c2, need, ok);
   GROW(w->et, c3, need, ok);
-  w->ecap = c1 < c2 ? (c1 < c3 ? c1 : c3) : (c2 < c3 ? c2 : c3);
+  GROW(w->rp, c4, need, ok);
+  size_t c12 = c1 < c2 ? c1 : c2, c34 = c3 < c4 ? c3 : c4;
+  w->ecap = c12 < c34 ? c12 : c34;
   if (!ok || (need > w->lcap && loop_reserve(w, need) != TDS_OK))
     return TDS_ENOMEM;
   return TDS_OK;
@@ -1007,56 +1040,113 @@ static const int *column_bands(tds_wetted_ws *w, size_t ra, size_t rb, size_t kn
   return ec;
 }
 
-/* The single loop's cut edges in ring order (see single_loop), + end
- * first, and the type of the segment into each: column k's crossing (in
- * band ec[k]), then quad column k's cuts (from band ec[k] to ec[k+1]:
- * each band's diagonal where its ends differ in side, the ring edges
- * between; the cut crosses each quad once, as along a column the sides
- * fall only once), columns 0 .. kn-1, and round to column 0 again when
- * wrap.  Returns the count. */
+/* Column k's crossing (band e: ring e is its last + ring) and quad column
+ * k's cuts from band e to band f (where column k+1, or column 0 after the
+ * deck quad column ng-1, crosses): the band's diagonal where its ends
+ * differ in side, the ring edges between (the cut crosses each quad once,
+ * as along a column the sides fall only once); + ends first, with the type
+ * of the segment into each.  Returns the count. */
+static size_t column_edges(const unsigned char *restrict sd, const unsigned char *restrict diag,
+                           const unsigned char *restrict ty, size_t ng, size_t k, size_t e,
+                           size_t f, int *restrict ea, int *restrict eb, unsigned char *restrict et)
+{
+  size_t n = 0;
+  ea[n] = (int)(e * ng + k), eb[n] = (int)((e + 1) * ng + k);
+  et[n++] = ty[2 * (k == 0 ? ng - 1 : k - 1)];
+  const size_t q = k, q1 = k + 1 < ng ? k + 1 : 0;
+  const unsigned char u = ty[2 * q];
+  const int dg = diag[q];
+  if (f == e) { /* the common case: ring e is + at both columns, ring e+1 - */
+    ea[n] = (int)(e * ng + (dg ? q1 : q)), eb[n] = (int)((e + 1) * ng + (dg ? q : q1));
+    et[n++] = u;
+    return n;
+  }
+  for (size_t r = e;;) {
+    size_t pa = r * ng + (dg ? q1 : q), pb = (r + 1) * ng + (dg ? q : q1); /* the diagonal */
+    if (sd[pa] != sd[pb]) {
+      int plus = sd[pa];
+      ea[n] = (int)(plus ? pa : pb), eb[n] = (int)(plus ? pb : pa), et[n++] = u;
+    }
+    if (r == f)
+      break;
+    size_t rr = f > e ? r + 1 : r; /* the ring edge into the next band */
+    pa = rr * ng + q, pb = rr * ng + q1;
+    int plus = sd[pa];
+    ea[n] = (int)(plus ? pa : pb), eb[n] = (int)(plus ? pb : pa), et[n++] = u;
+    r = f > e ? r + 1 : r - 1;
+  }
+  return n;
+}
+
+/* The single loop's cut edges in ring order (see single_loop): column 0's
+ * crossing, quad column 0's cuts, column 1's crossing, ..., columns 0 ..
+ * kn-1, and round to column 0 again when wrap.  Returns the count. */
 static size_t loop_edges(const unsigned char *restrict sd, const unsigned char *restrict diag,
                          const unsigned char *restrict ty, size_t ng, size_t kn, int wrap,
                          const int *restrict ec, int *restrict ea, int *restrict eb,
                          unsigned char *restrict et)
 {
-  size_t n = 0, ek = (size_t)ec[0];
-#define PUSH(a_, b_, t_)                                                                          \
-  do {                                                                                           \
-    size_t pa = (a_), pb = (b_);                                                                 \
-    int plus = sd[pa];                                                                           \
-    ea[n] = (int)(plus ? pa : pb), eb[n] = (int)(plus ? pb : pa), et[n] = (t_);                 \
-    n++;                                                                                         \
-  } while (0)
-  for (size_t k = 0; k < kn + (wrap ? 1 : 0); k++) {
-    size_t e = (size_t)ec[k < kn ? k : 0];
-    if (k > 0) { /* quad column q = k - 1, bands ek .. e */
-      const size_t q = k - 1, q1 = k < ng ? k : 0;
-      const unsigned char u = ty[2 * q];
-      const int dg = diag[q];
-      if (e == ek) { /* the common case: ring e is + at both columns, ring e+1 - */
-        ea[n] = (int)(e * ng + (dg ? q1 : q)), eb[n] = (int)((e + 1) * ng + (dg ? q : q1));
-        et[n++] = u;
-      } else {
-        for (size_t r = ek;;) {
-          size_t da = r * ng + (dg ? q1 : q), db = (r + 1) * ng + (dg ? q : q1); /* the diagonal */
-          if (sd[da] != sd[db])
-            PUSH(da, db, u);
-          if (r == e)
-            break;
-          size_t rr = e > ek ? r + 1 : r; /* the ring edge into the next band */
-          PUSH(rr * ng + q, rr * ng + q1, u);
-          r = e > ek ? r + 1 : r - 1;
-        }
-      }
-    }
-    if (k == kn)
+  size_t n = 0;
+  for (size_t k = 0; k < kn; k++) {
+    if (k + 1 == kn && !wrap) {
+      const size_t e = (size_t)ec[k];
+      ea[n] = (int)(e * ng + k), eb[n] = (int)((e + 1) * ng + k);
+      et[n++] = ty[2 * (k == 0 ? ng - 1 : k - 1)];
       break;
-    /* column k's crossing: ring e is its last + ring */
-    ea[n] = (int)(e * ng + k), eb[n] = (int)((e + 1) * ng + k);
-    et[n++] = ty[2 * (k == 0 ? ng - 1 : k - 1)];
-    ek = e;
+    }
+    n += column_edges(sd, diag, ty, ng, k, (size_t)ec[k], (size_t)ec[k + 1 < kn ? k + 1 : 0],
+                      ea + n, eb + n, et + n);
   }
-#undef PUSH
+  return n;
+}
+
+/* The cut points of loop_edges' list (columns 0 .. kn-1, round to column
+ * 0 again when wrap) into R in that order, the segment types into T;
+ * returns the count.  A run of quad columns that stay in one band, with
+ * the same diagonal type and not the one round the deck to column 0, is
+ * cut by cut_run (its edges' ends are consecutive vertices); the others
+ * column by column from loop_edges' list. */
+static size_t loop_points(tds_wetted_ws *w, double c, const int *restrict ec, size_t ra, size_t kn,
+                          int wrap, tds_pt *restrict R, unsigned char *restrict T)
+{
+  const size_t ng = w->ng;
+  const unsigned char *restrict diag = w->diag, *restrict ty = &w->ttype[2 * (ra * ng)];
+  size_t n = 0, k = 0;
+  while (k < kn) {
+    size_t len = 0, e = (size_t)ec[k];
+    while (k + len + 1 < kn && k + len + 1 < ng && (size_t)ec[k + len + 1] == e &&
+           diag[k + len] == diag[k])
+      len++;
+    if (len > 0) { /* quad columns k .. k+len-1 in band e */
+      const int dg = diag[k];
+      cut_run(w, c, e * ng + k, e * ng + k + (dg ? 1 : 0), (e + 1) * ng + k + (dg ? 0 : 1), len,
+              R + n);
+      for (size_t i = 0; i < len; i++) {
+        const size_t q = k + i;
+        T[n + 2 * i] = ty[2 * (q == 0 ? ng - 1 : q - 1)];
+        T[n + 2 * i + 1] = ty[2 * q];
+      }
+      n += 2 * len;
+      k += len;
+      continue;
+    }
+    /* column k and quad column k (to column k+1, or round to column 0):
+     * loop_edges' list for columns k .. k+1 less column k+1's edge */
+    int *ea = w->ea, *eb = w->eb; /* (scratch for one column's edges) */
+    const int last = k + 1 == kn;
+    int pair[2] = {ec[k], last ? ec[0] : ec[k + 1]};
+    size_t m;
+    if (last && !wrap) {
+      ea[0] = (int)(e * ng + k), eb[0] = (int)((e + 1) * ng + k);
+      T[n] = ty[2 * (k == 0 ? ng - 1 : k - 1)];
+      m = 1;
+    } else {
+      m = column_edges(w->side, diag, ty, ng, k, (size_t)pair[0], (size_t)pair[1], ea, eb, T + n);
+    }
+    cut_points(w, c, ea, eb, m, R + n, 1);
+    n += m;
+    k++;
+  }
   return n;
 }
 
@@ -1096,27 +1186,30 @@ static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_
   size_t need = ng * (2 * (rb - ra) + 3) + 4;
   if (edges_reserve(w, need) != TDS_OK)
     return -1;
+  /* the walk's first edge is one of quad 0's: among the list's first
+   * (column 0, quad column 0, column 1) */
   int *ea = w->ea, *eb = w->eb;
-  /* quad column q's type: ttype of its triangles, ty[2 q] */
-  size_t n = loop_edges(sd, w->diag, &w->ttype[2 * (ra * ng)], ng, ng, 1, ec, ea, eb, w->et);
-  size_t i0 = 0;
-  while (i0 < n && !(ea[i0] == A && eb[i0] == B))
+  const unsigned char *ty = &w->ttype[2 * (ra * ng)];
+  size_t m0 = loop_edges(sd, w->diag, ty, ng, 2, 0, ec, ea, eb, w->et), i0 = 0;
+  while (i0 < m0 && !(ea[i0] == A && eb[i0] == B))
     i0++;
-  if (i0 == n) /* cannot happen: that edge is on the loop */
+  if (i0 == m0) /* cannot happen: that edge is on the loop */
     return 0;
+  tds_pt *R = w->rp;
+  const unsigned char *T = w->et;
+  size_t n = loop_points(w, c, ec, ra, ng, 1, R, w->et);
   /* in the walk's order from i0: forward, or backward when flipped (the
    * segment into a point then being the one that left it) */
   unsigned char *lt = w->lt;
-  const unsigned char *T = w->et;
   tds_pt *lp = w->lp;
   if (!w->flipped) {
-    cut_points(w, c, ea + i0, eb + i0, n - i0, lp, 1);
-    cut_points(w, c, ea, eb, i0, lp + n - i0, 1);
+    memcpy(lp, R + i0, (n - i0) * sizeof *lp);
+    memcpy(lp + n - i0, R, i0 * sizeof *lp);
     memcpy(lt, T + i0, n - i0);
     memcpy(lt + n - i0, T, i0);
   } else {
-    cut_points(w, c, ea, eb, i0 + 1, lp + i0, -1);
-    cut_points(w, c, ea + i0 + 1, eb + i0 + 1, n - i0 - 1, lp + n - 1, -1);
+    for (size_t i = 0, j = i0; i < n; i++, j = j ? j - 1 : n - 1)
+      lp[i] = R[j];
     for (size_t i = 0, j = i0 + 1 == n ? 0 : i0 + 1; i < n; i++, j = j ? j - 1 : n - 1)
       lt[i] = T[j];
   }
@@ -1807,10 +1900,8 @@ static int mirror_arc(tds_wetted_ws *w, double c, int tie, double zs)
   size_t need = nw * (2 * (rb - ra) + 3) + 4;
   if (edges_reserve(w, need) != TDS_OK)
     return -1;
-  size_t h = loop_edges(w->side, w->diag, &w->ttype[2 * (ra * ng)], ng, nw, 0, ec, w->ea, w->eb,
-                        w->et);
   tds_pt *H = w->lp;
-  cut_points(w, c, w->ea, w->eb, h, H, 1);
+  size_t h = loop_points(w, c, ec, ra, nw, 0, H, w->et);
   return mirror_wet(w, H, h, zs);
 }
 
