@@ -1438,6 +1438,22 @@ static tds_pt edge_point(tds_pt a, tds_pt b, double u)
   return q;
 }
 
+/* The whole loop p[0 .. m-1] under water: one closed piece. */
+static int closed_piece(tds_wetted_ws *w, const tds_pt *p, const unsigned char *ty, size_t m)
+{
+  if (arc_open(w, 1) != TDS_OK)
+    return TDS_ENOMEM;
+  arc_rec *r = &w->arcs[w->narc - 1];
+  for (size_t j = 0; j < m; j++) {
+    if (arc_push(w, p[j]) != TDS_OK)
+      return TDS_ENOMEM;
+    r = &w->arcs[w->narc - 1];
+    r->seg |= ty[j];
+  }
+  r->n = w->an - r->start;
+  return TDS_OK;
+}
+
 /* Clip loop l into wet arcs appended to w->arcs. */
 static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
 {
@@ -1447,43 +1463,18 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
   size_t m = w->ls[l + 1] - w->ls[l];
   if (m < 2)
     return TDS_OK;
-  /* f = z in calm water.  Under the wave, |z_s| <= eta0, so a point
-   * deeper than eta0 is wet and one higher than eta0 dry: f = z stands in
-   * for its sign, the surface is evaluated for the points between, and
-   * the intercepts take exact values at both ends (fval again). */
-  size_t nwet = 0, s0 = m;
-  const double band = s->wave ? s->eta0 : -1.0;
-  for (size_t j = 0; j < m; j++) {
-    double z = p[j].z;
-    f[j] = z <= band && z >= -band ? fval(s, p[j]) : z;
-    if (f[j] > 0)
-      nwet++;
-    else if (s0 == m)
-      s0 = j;
-  }
-  if (nwet == 0 && !s->wave)
-    return TDS_OK;
-  if (nwet == m && !s->wave) { /* submerged: the whole loop is one closed piece */
-    if (arc_open(w, 1) != TDS_OK)
-      return TDS_ENOMEM;
-    arc_rec *r = &w->arcs[w->narc - 1];
-    for (size_t j = 0; j < m; j++) {
-      if (arc_push(w, p[j]) != TDS_OK)
-        return TDS_ENOMEM;
-      r = &w->arcs[w->narc - 1];
-      r->seg |= ty[j];
-    }
-    r->n = w->an - r->start;
-    return TDS_OK;
-  }
-  int in = 0; /* inside an open arc */
   if (!s->wave) {
-    /* calm water: f = z is linear along an edge, one crossing at most;
-     * at most m points and m intercepts.  From dry point s0 round to it:
-     * each arc is the intercept on the edge into the water, the wet run
-     * and the intercept on the edge out; its segment types are those of
-     * the edges into its points and out of its last (ty[b] of every edge
-     * a -> b with a wet end). */
+    /* calm water: f = z (fval's z - 0) is linear along an edge, one
+     * crossing at most; at most m points and m intercepts.  From the first
+     * dry point s0 round to it: each arc is the intercept on the edge into
+     * the water, the wet run and the intercept on the edge out; its segment
+     * types are those of the edges into its points and out of its last
+     * (ty[b] of every edge a -> b with a wet end). */
+    size_t s0 = 0;
+    while (s0 < m && p[s0].z > 0)
+      s0++;
+    if (s0 == m) /* submerged: the whole loop is one closed piece */
+      return closed_piece(w, p, ty, m);
     int ok = 1;
     GROW(w->ap, w->acap, w->an + 2 * m, ok);
     GROW(w->arcs, w->arccap, w->narc + m / 2 + 1, ok);
@@ -1493,21 +1484,21 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
     size_t a = s0, b = s0 + 1 == m ? 0 : s0 + 1;
 #define NEXT() (a = b, b = b + 1 == m ? 0 : b + 1, i++)
     while (i < m) {
-      while (i < m && !(f[b] > 0)) /* dry -> dry */
+      while (i < m && !(p[b].z > 0)) /* dry -> dry */
         NEXT();
       if (i == m)
         break;
       arc_rec *r = &w->arcs[w->narc++];
       r->start = w->an, r->n = 0, r->area = 0, r->closed = 0;
       tds_pt *o = w->ap + w->an;
-      *o++ = intercept(s, p[a], p[b], f[a], f[b]);
+      *o++ = intercept(s, p[a], p[b], p[a].z, p[b].z);
       unsigned seg = 0;
       do { /* into the water, then wet -> wet */
         seg |= ty[b];
         *o++ = p[b];
         NEXT();
-      } while (f[b] > 0);
-      *o++ = intercept(s, p[a], p[b], f[a], f[b]); /* out (b is dry: s0 at the latest) */
+      } while (p[b].z > 0);
+      *o++ = intercept(s, p[a], p[b], p[a].z, p[b].z); /* out (b is dry: s0 at the latest) */
       r->seg = seg | ty[b];
       NEXT();
       w->an = (size_t)(o - w->ap);
@@ -1516,6 +1507,21 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
 #undef NEXT
     return TDS_OK;
   }
+  /* Under the wave |z_s| <= eta0, so a point deeper than eta0 is wet and
+   * one higher than eta0 dry: f = z stands in for its sign, the surface is
+   * evaluated for the points between, and the intercepts take exact values
+   * at both ends (fval again). */
+  size_t nwet = 0, s0 = m;
+  const double band = s->eta0;
+  for (size_t j = 0; j < m; j++) {
+    double z = p[j].z;
+    f[j] = z <= band && z >= -band ? fval(s, p[j]) : z;
+    if (f[j] > 0)
+      nwet++;
+    else if (s0 == m)
+      s0 = j;
+  }
+  int in = 0; /* inside an open arc */
   /* Wave: each edge is sampled so that no crest or trough between two
    * contour points is missed (a deck edge is one long segment); the walk
    * starts at a dry sample, which may lie inside an edge. */
@@ -1535,17 +1541,8 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
         }
       }
     }
-    if (e0 == m) { /* submerged: the whole loop is one closed piece */
-      if (arc_open(w, 1) != TDS_OK)
-        return TDS_ENOMEM;
-      for (size_t q = 0; q < m; q++) {
-        if (arc_push(w, p[q]) != TDS_OK)
-          return TDS_ENOMEM;
-        w->arcs[w->narc - 1].seg |= ty[q];
-      }
-      w->arcs[w->narc - 1].n = w->an - w->arcs[w->narc - 1].start;
-      return TDS_OK;
-    }
+    if (e0 == m) /* submerged: the whole loop is one closed piece */
+      return closed_piece(w, p, ty, m);
   }
   size_t e = e0, e1 = e + 1 == m ? 0 : e + 1;
   int ns = edge_samples(s, p[e], p[e1]);
