@@ -86,9 +86,6 @@ struct tds_wetted_ws {
   tds_pt *rp;        /* and its points in ring order */
   int *ecol;         /* and the band where each column crosses */
   size_t ecolcap;
-  unsigned char *cok; /* clean's scratch */
-  size_t *ckid;
-  size_t ccap;
   size_t ecap;
   size_t *ls; /* loop starts, nl + 1 entries */
   size_t nl, lscap;
@@ -143,16 +140,6 @@ static int loop_reserve(tds_wetted_ws *w, size_t need)
     return TDS_ENOMEM;
   w->lcap = c1 < c2 ? (c1 < c3 ? c1 : c3) : (c2 < c3 ? c2 : c3);
   return TDS_OK;
-}
-
-static int clean_reserve(tds_wetted_ws *w, size_t need)
-{
-  int ok = 1;
-  size_t c1 = w->ccap, c2 = w->ccap;
-  GROW(w->cok, c1, need, ok);
-  GROW(w->ckid, c2, need, ok);
-  w->ccap = c1 < c2 ? c1 : c2;
-  return ok ? TDS_OK : TDS_ENOMEM;
 }
 
 /* ------------------------------------------------------------ construction */
@@ -569,9 +556,7 @@ void tds_wetted_ws_free(tds_wetted_ws *w)
   free(w->eb);
   free(w->et);
   free(w->rp);
-  free(w->cok);
   free(w->ecol);
-  free(w->ckid);
   free(w->ls);
   free(w->ap);
   free(w->arcs);
@@ -1684,37 +1669,12 @@ static int inline_point(tds_pt a, tds_pt b, tds_pt q, double tol)
 }
 
 /* Merge near-duplicates and collapse zero-thickness spikes, in place.
- * Open contour: the first and last points (the intercepts) are kept.
- *
- * Most points are plainly kept: the first test below (neither a duplicate
- * of the last kept point, nor a spike's end, nor in line) passes.  While
- * the last two kept points are the input's two before (the kept list is
- * "in step"), that test is the same sums on the same values as one made
- * on the input in advance, in vector lanes (ok[]): a run of passes is
- * then kept wholesale.  kid[] holds the input index of each kept point. */
-static size_t clean(tds_pt *p, size_t n, double tol, int closed, unsigned char *restrict ok,
-                    size_t *restrict kid)
+ * Open contour: the first and last points (the intercepts) are kept. */
+static size_t clean(tds_pt *p, size_t n, double tol, int closed)
 {
   double t2 = tol * tol;
-  for (size_t i = 2; i < n; i++) { /* the first test, on the input */
-    const tds_pt a = p[i - 2], b = p[i - 1], q = p[i];
-    double uy = b.y - a.y, uz = b.z - a.z, vy = q.y - b.y, vz = q.z - b.z;
-    double vv = vy * vy + vz * vz, dot = uy * vy + uz * vz;
-    double cr = uy * vz - uz * vy, wy = q.y - a.y, wz = q.z - a.z;
-    ok[i] = (vv > t2) & (dot > 0) & !(cr * cr <= t2 * (wy * wy + wz * wz));
-  }
   size_t m = 0;
   for (size_t i = 0; i < n; i++) {
-    if (m >= 2 && ok[i] && kid[m - 1] + 1 == i && kid[m - 2] + 2 == i) { /* in step */
-      const unsigned char *z = memchr(ok + i, 0, n - i);
-      size_t j = z ? (size_t)(z - ok) : n;
-      if (m != i)
-        memmove(p + m, p + i, (j - i) * sizeof *p);
-      for (size_t k = i; k < j; k++)
-        kid[m++] = k;
-      i = j - 1;
-      continue;
-    }
     tds_pt q = p[i];
     int last = !closed && i == n - 1;
     if (m >= 2) {
@@ -1728,7 +1688,6 @@ static size_t clean(tds_pt *p, size_t n, double tol, int closed, unsigned char *
       if (vv > t2 && dot > 0) {
         double cr = uy * vz - uz * vy, wy = q.y - a.y, wz = q.z - a.z;
         if (!(cr * cr <= t2 * (wy * wy + wz * wz))) {
-          kid[m] = i;
           p[m++] = q;
           continue;
         }
@@ -1738,14 +1697,13 @@ static size_t clean(tds_pt *p, size_t n, double tol, int closed, unsigned char *
         m--;
         while (m >= 2 && inline_point(p[m - 2], p[m - 1], q, tol))
           m--;
-        kid[m] = i;
         p[m++] = q;
         continue;
       }
     }
     if (m >= 1 && dist2(q, p[m - 1]) <= t2) {
       if (last && m >= 2)
-        p[m - 1] = q, kid[m - 1] = i;
+        p[m - 1] = q;
       continue;
     }
     size_t m0 = m;
@@ -1753,14 +1711,13 @@ static size_t clean(tds_pt *p, size_t n, double tol, int closed, unsigned char *
       m--;
     if (m != m0 && m >= 1 && dist2(q, p[m - 1]) <= t2) { /* (same p[m-1]: tested above) */
       if (last && m >= 2)
-        p[m - 1] = q, kid[m - 1] = i;
+        p[m - 1] = q;
       continue;
     }
     /* a point within tol of the straight line between its neighbours adds
      * nothing (walls cut through many waterlines): dropped */
     while (m >= 2 && inline_point(p[m - 2], p[m - 1], q, tol))
       m--;
-    kid[m] = i;
     p[m++] = q;
   }
   if (closed) {
@@ -2068,15 +2025,13 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
     }
   }
   int closed = r->closed;
-  if (clean_reserve(w, n) != TDS_OK)
-    return TDS_ENOMEM;
-  out->n = clean(out->p, n, tol, closed, w->cok, w->ckid);
+  out->n = clean(out->p, n, tol, closed);
   if (!closed && out->n >= 4 && dist2(out->p[0], out->p[out->n - 1]) <= tol * tol) {
     /* the piece meets the surface only in a point (a bulb under a stem of
      * zero breadth): a closed contour, like a submerged one */
     closed = 1;
     flags |= TDS_SEC_SUBMERGED;
-    out->n = clean(out->p, out->n - 1, tol, 1, w->cok, w->ckid);
+    out->n = clean(out->p, out->n - 1, tol, 1);
   }
   if (out->n < 3) {
     set_dry(out, w->opts.hydro ? hyd : NULL, info, flags & TDS_SEC_WAVE);
