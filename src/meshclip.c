@@ -151,6 +151,113 @@ static void clip_tri(const double *xyz, const int *ix, const double d[3], const 
     add_lid_edge(pl, p0, entry, exitp, r); /* the lid runs the cut edge backwards */
 }
 
+/* Cut triangles with invariants, clipped in chunks: the lone vertex
+ * first (clip_tri's a, b, c), their coordinates and invariants copied in
+ * per-field arrays, so that clip_tri's arithmetic runs in vector lanes
+ * (each lane its operations in their order) and its sums follow in the
+ * triangles' order: the same bits as clip_tri one by one. */
+#define CUT_CHUNK 64
+typedef struct {
+  size_t n;
+  double a[3][CUT_CHUNK], b[3][CUT_CHUNK], c[3][CUT_CHUNK]; /* lone vertex a */
+  double da[CUT_CHUNK], db[CUT_CHUNK], dc[CUT_CHUNK];
+  double pt[8][CUT_CHUNK];
+  unsigned char two[CUT_CHUNK]; /* wet == 2: the whole triangle less the dry corner */
+} cut_chunk;
+
+/* m all ones: a, else b, by their bits (a branch-free select, so that the
+ * loop below vectorises under the default trapping-math rules). */
+static inline double sel(uint64_t m, double a, double b)
+{
+  uint64_t x, y;
+  memcpy(&x, &a, sizeof x);
+  memcpy(&y, &b, sizeof y);
+  x = (x & m) | (y & ~m);
+  double r;
+  memcpy(&r, &x, sizeof r);
+  return r;
+}
+
+static void cut_flush(cut_chunk *ch, const double *p0, const tds_meshclip_plane *pl,
+                      tds_meshclip_result *r)
+{
+  const size_t n = ch->n;
+  if (!n)
+    return;
+  double vv[CUT_CHUNK], mm[3][CUT_CHUNK], aa[CUT_CHUNK];
+  double lw[6][CUT_CHUNK]; /* the lid's cr / 2, (u0 + u1) cr / 6, ... */
+  const double p00 = p0[0], p01 = p0[1], p02 = p0[2], p03 = p0[3], p04 = p0[4];
+  const int lid = pl->eu != NULL;
+  const double e0 = lid ? pl->eu[0] : 0, e1 = lid ? pl->eu[1] : 0, e2 = lid ? pl->eu[2] : 0;
+  const double f0 = lid ? pl->ev[0] : 0, f1 = lid ? pl->ev[1] : 0, f2 = lid ? pl->ev[2] : 0;
+  for (size_t j = 0; j < n; j++) {
+    const double da = ch->da[j], sb = da / (da - ch->db[j]), sc = da / (da - ch->dc[j]);
+    const double ax = ch->a[0][j], ay = ch->a[1][j], az = ch->a[2][j];
+    const double qx = ax - p00, qy = ay - p01, qz = az - p02;
+    const double bx = ax + sb * (ch->b[0][j] - ax) - p00, by = ay + sb * (ch->b[1][j] - ay) - p01,
+                 bz = az + sb * (ch->b[2][j] - az) - p02; /* pb */
+    const double cx = ax + sc * (ch->c[0][j] - ax) - p00, cy = ay + sc * (ch->c[1][j] - ay) - p01,
+                 cz = az + sc * (ch->c[2][j] - az) - p02; /* pc */
+    const double v = (qx * (by * cz - bz * cy) - qy * (bx * cz - bz * cx) + qz * (bx * cy - by * cx)) / 6.0;
+    const double area = sb * sc * ch->pt[7][j];
+    const double m0 = v * (4 * p00 + qx + bx + cx) / 4.0, m1 = v * (4 * p01 + qy + by + cy) / 4.0,
+                 m2 = v * (4 * p02 + qz + bz + cz) / 4.0;
+    const double vf =
+        (ch->pt[0][j] - (p00 * ch->pt[1][j] + p01 * ch->pt[2][j] + p02 * ch->pt[3][j])) / 6.0;
+    const double n0 = vf * (p00 + ch->pt[4][j]) / 4.0 - m0, n1 = vf * (p01 + ch->pt[5][j]) / 4.0 - m1,
+                 n2 = vf * (p02 + ch->pt[6][j]) / 4.0 - m2;
+    const uint64_t two = -(uint64_t)ch->two[j]; /* all ones when wet == 2 */
+    vv[j] = sel(two, vf - v, v);
+    aa[j] = sel(two, ch->pt[7][j] - area, area);
+    mm[0][j] = sel(two, n0, m0), mm[1][j] = sel(two, n1, m1), mm[2][j] = sel(two, n2, m2);
+    /* the lid edge, run backwards: from the entry to the exit */
+    const double Ax = sel(two, bx, cx), Ay = sel(two, by, cy), Az = sel(two, bz, cz);
+    const double Bx = sel(two, cx, bx), By = sel(two, cy, by), Bz = sel(two, cz, bz);
+    const double u0 = e0 * Ax + e1 * Ay + e2 * Az + p03, v0 = f0 * Ax + f1 * Ay + f2 * Az + p04;
+    const double u1 = e0 * Bx + e1 * By + e2 * Bz + p03, v1 = f0 * Bx + f1 * By + f2 * Bz + p04;
+    const double cr = u0 * v1 - u1 * v0;
+    lw[0][j] = cr / 2;
+    lw[1][j] = (u0 + u1) * cr / 6;
+    lw[2][j] = (v0 + v1) * cr / 6;
+    lw[3][j] = (u0 * u0 + u0 * u1 + u1 * u1) * cr / 12;
+    lw[4][j] = (v0 * v0 + v0 * v1 + v1 * v1) * cr / 12;
+    lw[5][j] = (u0 * v1 + 2 * u0 * v0 + 2 * u1 * v1 + u1 * v0) * cr / 24;
+  }
+  for (size_t j = 0; j < n; j++) {
+    r->volume += vv[j];
+    r->mom[0] += mm[0][j], r->mom[1] += mm[1][j], r->mom[2] += mm[2][j];
+    r->wetted_area += aa[j];
+  }
+  if (lid) {
+    for (size_t j = 0; j < n; j++) {
+      r->wpa += lw[0][j], r->wu += lw[1][j], r->wv += lw[2][j];
+      r->wuu += lw[3][j], r->wvv += lw[4][j], r->wuv += lw[5][j];
+    }
+    r->ncut += n;
+  }
+  ch->n = 0;
+}
+
+/* Cut triangle ix (distances d, 1 or 2 of them > 0) into the chunk. */
+static void cut_push(cut_chunk *ch, const double *xyz, const int *ix, const double d[3],
+                     const double *pt, const double *p0, const tds_meshclip_plane *pl,
+                     tds_meshclip_result *r)
+{
+  const int wet = (d[0] > 0) + (d[1] > 0) + (d[2] > 0);
+  const int i = wet == 1 ? (d[0] > 0 ? 0 : d[1] > 0 ? 1 : 2) : (d[0] > 0 ? (d[1] > 0 ? 2 : 1) : 0);
+  const int i1 = i == 2 ? 0 : i + 1, i2 = i1 == 2 ? 0 : i1 + 1;
+  const double *a = &xyz[3 * ix[i]], *b = &xyz[3 * ix[i1]], *c = &xyz[3 * ix[i2]];
+  const size_t j = ch->n++;
+  for (int k = 0; k < 3; k++)
+    ch->a[k][j] = a[k], ch->b[k][j] = b[k], ch->c[k][j] = c[k];
+  ch->da[j] = d[i], ch->db[j] = d[i1], ch->dc[j] = d[i2];
+  for (int k = 0; k < 8; k++)
+    ch->pt[k][j] = pt[k];
+  ch->two[j] = wet == 2;
+  if (ch->n == CUT_CHUNK)
+    cut_flush(ch, p0, pl, r);
+}
+
 /* Sums of the fully wet triangles (kept apart from the clipped ones: they
  * are combined with the reference point p0 only at the end). */
 typedef struct {
@@ -408,6 +515,28 @@ static void add_run(const tds_meshclip_bands *b, size_t t0, size_t t1, const dou
   f->a += x[16];
 }
 
+/* one_tri with the cut triangles into the chunk (pre given). */
+static inline void one_tri_chunk(const double *xyz, const int *tri, const double *pre, size_t t,
+                                 const double *dist, const double *p0,
+                                 const tds_meshclip_plane *pl, wetsum *f, tds_meshclip_result *r,
+                                 cut_chunk *ch)
+{
+  const int *ix = &tri[3 * t];
+  double d[3] = {dist[ix[0]], dist[ix[1]], dist[ix[2]]};
+  int wet = (d[0] > 0) + (d[1] > 0) + (d[2] > 0);
+  if (wet == 0)
+    return;
+  if (wet == 3) {
+    const double *p = pre + 8 * t;
+    double v = p[0] - (p0[0] * p[1] + p0[1] * p[2] + p0[2] * p[3]);
+    f->v += v;
+    f->m0 += v * p[4], f->m1 += v * p[5], f->m2 += v * p[6];
+    f->a += p[7];
+    return;
+  }
+  cut_push(ch, xyz, ix, d, pre + 8 * t, p0, pl, r);
+}
+
 /* tds_meshclip_banded's callbacks for tds_meshclip_scan. */
 typedef struct {
   const tds_meshclip_bands *b;
@@ -419,6 +548,7 @@ typedef struct {
   const tds_meshclip_plane *pl;
   wetsum *f;
   tds_meshclip_result *r;
+  cut_chunk *ch; /* the cut triangles, clipped in chunks (cut_flush) */
 } banded_ctx;
 
 static void banded_wet(void *ctx, size_t t0, size_t t1)
@@ -440,8 +570,8 @@ static void banded_cut(void *ctx, size_t t)
     const double *x = &c->xyz[3 * vs[i]];
     c->dist[vs[i]] = n0 * x[0] + n1 * x[1] + n2 * x[2] - cc;
   }
-  one_tri(c->xyz, c->tri, c->pre, t, c->dist, c->p0, c->pl, c->f, c->r);
-  one_tri(c->xyz, c->tri, c->pre, t + 1, c->dist, c->p0, c->pl, c->f, c->r);
+  one_tri_chunk(c->xyz, c->tri, c->pre, t, c->dist, c->p0, c->pl, c->f, c->r, c->ch);
+  one_tri_chunk(c->xyz, c->tri, c->pre, t + 1, c->dist, c->p0, c->pl, c->f, c->r, c->ch);
 }
 
 /* Add 2 h + s into s (the half's integrals twice, the rest once). */
@@ -571,13 +701,16 @@ void tds_meshclip_banded(const tds_meshclip_bands *b, const double *xyz, size_t 
   }
 #undef DEPTH
   wetsum f = {0, 0, 0, 0, 0};
-  banded_ctx cx = {b, xyz, tri, pre, dist, p0, pl, &f, r};
+  cut_chunk chunk;
+  chunk.n = 0;
+  banded_ctx cx = {b, xyz, tri, pre, dist, p0, pl, &f, r, &chunk};
   if (half) {
     wetsum fh = {0, 0, 0, 0, 0};
     tds_meshclip_result rh;
     memset(&rh, 0, sizeof rh);
-    banded_ctx ch = {b, xyz, tri, pre, dist, p0, pl, &fh, &rh};
+    banded_ctx ch = {b, xyz, tri, pre, dist, p0, pl, &fh, &rh, &chunk};
     tds_meshclip_scan_cols(wf, b->nring, ng, 0, nw - 1, &ch, banded_wet, banded_cut);
+    cut_flush(&chunk, p0, pl, &rh);
     add_twice(&fh, &rh, &f, r);
     for (size_t rr = 0; rr + 1 < b->nring; rr++) { /* keel quad nw-1, deck quad ng-1 */
       const size_t qs[2] = {nw - 1, ng - 1};
@@ -593,6 +726,7 @@ void tds_meshclip_banded(const tds_meshclip_bands *b, const double *xyz, size_t 
   } else {
     tds_meshclip_scan(wf, b->nring, b->ng, &cx, banded_wet, banded_cut);
   }
+  cut_flush(&chunk, p0, pl, r);
   for (size_t t = b->nband_tri; t < ntri; t++) /* end caps */
     one_tri(xyz, tri, pre, t, dist, p0, pl, &f, r);
   finish(p0, &f, r);
