@@ -1413,8 +1413,8 @@ static tds_pt intercept(const surface *s, tds_pt p, tds_pt q, double fp, double 
  * across it (at most 64). */
 static int edge_samples(const surface *s, tds_pt a, tds_pt b)
 {
-  double span = fabs(s->ky * (b.y - a.y)) / 0.5;
-  return span < 63 ? 1 + (int)span : 64;
+  double span = fabs(s->ky * (b.y - a.y)) * 2.0; /* (= / 0.5 exactly) */
+  return span < 1 ? 1 : span < 63 ? 1 + (int)span : 64;
 }
 
 static tds_pt edge_point(tds_pt a, tds_pt b, double u)
