@@ -933,56 +933,59 @@ static int one_loop_layout(const tds_wetted_ws *w, double c, int tie, size_t gfi
   return 1;
 }
 
-/* Cut points of edges ea[i] (+ end) - eb[i] into p[i st], st = 1 or -1: cut_point's
- * arithmetic, one point per lane (the loop vectorises with gathers; each
- * lane does the scalar operations in their order, so the same bits). */
-static void cut_points(const tds_wetted_ws *w, double c, const int *restrict ea,
-                       const int *restrict eb, size_t n, tds_pt *restrict p, ptrdiff_t st)
+/* cut_point's arithmetic for ring vertices, along the coordinate arrays:
+ * the plane and the frame's rows held once for a run of cuts. */
+typedef struct {
+  const double *restrict D, *restrict X, *restrict Y, *restrict Z;
+  double c, r3, r4, r5, t1, r6, r7, r8, t2, hg;
+} ring_cutter;
+
+static inline ring_cutter ring_cutter_of(const tds_wetted_ws *w, double c)
 {
-  const double *restrict D = w->D, *restrict X = w->rx, *restrict Y = w->ry, *restrict Z = w->rz;
   const double *r = w->f.r;
-  const double r3 = r[3], r4 = r[4], r5 = r[5], t1 = w->f.t[1];
-  const double r6 = r[6], r7 = r[7], r8 = r[8], t2 = w->f.t[2], hg = w->h_g;
-  for (size_t i = 0; i < n; i++) {
-    const int a = ea[i], b = eb[i];
-    double da = D[a] - c, db = D[b] - c;
-    double s = da / (da - db);
-    s = s < 0 ? 0 : s > 1 ? 1 : s;
-    double x0 = X[a] + s * (X[b] - X[a]), x1 = Y[a] + s * (Y[b] - Y[a]),
-           x2 = Z[a] + s * (Z[b] - Z[a]);
-    tds_pt *q = p + (ptrdiff_t)i * st;
-    q->y = r3 * x0 + r4 * x1 + r5 * x2 + t1;
-    q->z = (r6 * x0 + r7 * x1 + r8 * x2 + t2) - hg;
-  }
+  ring_cutter k = {w->D, w->rx, w->ry, w->rz, c,        r[3],   r[4],
+                   r[5], w->f.t[1], r[6], r[7], r[8], w->f.t[2], w->h_g};
+  return k;
+}
+
+/* The cut of edge a (+ side) - b: cut_point's operations in its order. */
+static inline tds_pt ring_cut(const ring_cutter *k, size_t a, size_t b)
+{
+  double da = k->D[a] - k->c, db = k->D[b] - k->c;
+  double s = da / (da - db);
+  s = s < 0 ? 0 : s > 1 ? 1 : s;
+  double x0 = k->X[a] + s * (k->X[b] - k->X[a]), x1 = k->Y[a] + s * (k->Y[b] - k->Y[a]),
+         x2 = k->Z[a] + s * (k->Z[b] - k->Z[a]);
+  tds_pt q;
+  q.y = k->r3 * x0 + k->r4 * x1 + k->r5 * x2 + k->t1;
+  q.z = (k->r6 * x0 + k->r7 * x1 + k->r8 * x2 + k->t2) - k->hg;
+  return q;
+}
+
+/* Cut points of edges ea[i] (+ end) - eb[i] into p[i] (the loop
+ * vectorises with gathers; each lane does the scalar operations in their
+ * order, so the same bits). */
+static void cut_points(const tds_wetted_ws *w, double c, const int *restrict ea,
+                       const int *restrict eb, size_t n, tds_pt *restrict p)
+{
+  const ring_cutter k = ring_cutter_of(w, c);
+  for (size_t i = 0; i < n; i++)
+    p[i] = ring_cut(&k, (size_t)ea[i], (size_t)eb[i]);
 }
 
 /* Cut points of a run of quad columns that each stay in one band: for
  * i < len, the column edge (ac + i, ac + i + ng) into p[2 i] and the
- * diagonal (ad + i, bd + i) into p[2 i + 1], + ends first; cut_points'
- * arithmetic, along the coordinate arrays at unit stride. */
+ * diagonal (ad + i, bd + i) into p[2 i + 1], + ends first; along the
+ * coordinate arrays at unit stride. */
 static void cut_run(const tds_wetted_ws *w, double c, size_t ac, size_t ad, size_t bd, size_t len,
                     tds_pt *restrict p)
 {
-  const double *restrict D = w->D, *restrict X = w->rx, *restrict Y = w->ry, *restrict Z = w->rz;
-  const double *r = w->f.r;
-  const double r3 = r[3], r4 = r[4], r5 = r[5], t1 = w->f.t[1];
-  const double r6 = r[6], r7 = r[7], r8 = r[8], t2 = w->f.t[2], hg = w->h_g;
+  const ring_cutter k = ring_cutter_of(w, c);
   const size_t bc = ac + w->ng;
-#define CUT(a, b, q)                                                                              \
-  do {                                                                                            \
-    double da = D[a] - c, db = D[b] - c;                                                          \
-    double s = da / (da - db);                                                                    \
-    s = s < 0 ? 0 : s > 1 ? 1 : s;                                                                \
-    double x0 = X[a] + s * (X[b] - X[a]), x1 = Y[a] + s * (Y[b] - Y[a]),                          \
-           x2 = Z[a] + s * (Z[b] - Z[a]);                                                         \
-    (q).y = r3 * x0 + r4 * x1 + r5 * x2 + t1;                                                     \
-    (q).z = (r6 * x0 + r7 * x1 + r8 * x2 + t2) - hg;                                              \
-  } while (0)
   for (size_t i = 0; i < len; i++) {
-    CUT(ac + i, bc + i, p[2 * i]);
-    CUT(ad + i, bd + i, p[2 * i + 1]);
+    p[2 * i] = ring_cut(&k, ac + i, bc + i);
+    p[2 * i + 1] = ring_cut(&k, ad + i, bd + i);
   }
-#undef CUT
 }
 
 /* Room for need cut edges and loop points. */
@@ -1119,16 +1122,15 @@ static size_t loop_points(tds_wetted_ws *w, double c, const int *restrict ec, si
      * loop_edges' list for columns k .. k+1 less column k+1's edge */
     int *ea = w->ea, *eb = w->eb; /* (scratch for one column's edges) */
     const int last = k + 1 == kn;
-    int pair[2] = {ec[k], last ? ec[0] : ec[k + 1]};
     size_t m;
     if (last && !wrap) {
       ea[0] = (int)(e * ng + k), eb[0] = (int)((e + 1) * ng + k);
       T[n] = ty[2 * (k == 0 ? ng - 1 : k - 1)];
       m = 1;
     } else {
-      m = column_edges(w->side, diag, ty, ng, k, (size_t)pair[0], (size_t)pair[1], ea, eb, T + n);
+      m = column_edges(w->side, diag, ty, ng, k, e, (size_t)ec[last ? 0 : k + 1], ea, eb, T + n);
     }
-    cut_points(w, c, ea, eb, m, R + n, 1);
+    cut_points(w, c, ea, eb, m, R + n);
     n += m;
     k++;
   }
@@ -1144,8 +1146,8 @@ static size_t loop_points(tds_wetted_ws *w, double c, const int *restrict ec, si
  * round, or the other way when the triangles are stored flipped, and
  * starts at its first triangle's exit edge: the list is turned to start
  * there.  The segment into a point lies in the quad column before it (its
- * type).  The cut points are made last, in one pass over the edge list
- * (cut_points).  Returns 1 (loop in lp/lt), -1 out of memory, 0 to fall back to
+ * type).  The cut points are made in ring order (loop_points) and then
+ * turned.  Returns 1 (loop in lp/lt), -1 out of memory, 0 to fall back to
  * the search. */
 static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_t glast, size_t nbox,
                        int *shortcut)
