@@ -84,47 +84,13 @@ void tds_meshclip_precompute(const double *xyz, const int *tri, size_t ntri, dou
   }
 }
 
-/* The part of triangle ix (signed distances d, not all <= 0, not all > 0
- * when pre is used) on the wet side: its fan into r, its cut edge into the
- * lid integrals. */
+/* The part of triangle ix (signed distances d, not all <= 0) on the wet
+ * side, without the triangle's invariants: its fan into r, its cut edge
+ * into the lid integrals.  (With them, cut_push and cut_flush below.) */
 static void clip_tri(const double *xyz, const int *ix, const double d[3], const double *p0,
-                     const double *pt, const tds_meshclip_plane *pl, tds_meshclip_result *r)
+                     const tds_meshclip_plane *pl, tds_meshclip_result *r)
 {
   int wet = (d[0] > 0) + (d[1] > 0) + (d[2] > 0);
-  if (pt && wet < 3) {
-    /* With the triangle's invariants pt (tds_meshclip_precompute): the
-     * piece at the lone vertex (the wet one, or the dry one) is a triangle
-     * (a, pb, pc) of the same orientation and of area sb sc A; the wet
-     * part is that piece, or the whole triangle less it. */
-    const int i = wet == 1 ? (d[0] > 0 ? 0 : d[1] > 0 ? 1 : 2)
-                           : (d[0] > 0 ? (d[1] > 0 ? 2 : 1) : 0);
-    const int i1 = i == 2 ? 0 : i + 1, i2 = i1 == 2 ? 0 : i1 + 1;
-    const double *a = &xyz[3 * ix[i]], *b = &xyz[3 * ix[i1]], *c = &xyz[3 * ix[i2]];
-    const double da = d[i], sb = da / (da - d[i1]), sc = da / (da - d[i2]);
-    double qa[3], pb[3], pc[3];
-    for (int k = 0; k < 3; k++) {
-      qa[k] = a[k] - p0[k];
-      pb[k] = a[k] + sb * (b[k] - a[k]) - p0[k];
-      pc[k] = a[k] + sc * (c[k] - a[k]) - p0[k];
-    }
-    double v = det3(qa, pb, pc) / 6.0, area = sb * sc * pt[7];
-    double m[3];
-    for (int k = 0; k < 3; k++)
-      m[k] = v * (4 * p0[k] + qa[k] + pb[k] + pc[k]) / 4.0;
-    if (wet == 2) { /* the whole triangle less the dry corner */
-      const double vf = (pt[0] - (p0[0] * pt[1] + p0[1] * pt[2] + p0[2] * pt[3])) / 6.0;
-      v = vf - v, area = pt[7] - area;
-      for (int k = 0; k < 3; k++)
-        m[k] = vf * (p0[k] + pt[4 + k]) / 4.0 - m[k];
-    }
-    r->volume += v;
-    for (int k = 0; k < 3; k++)
-      r->mom[k] += m[k];
-    r->wetted_area += area;
-    if (pl->eu) /* the lid runs the cut edge backwards: from the entry to the exit */
-      add_lid_edge(pl, p0, wet == 1 ? pc : pb, wet == 1 ? pb : pc, r);
-    return;
-  }
   double q[4][3];
   int m = 0;
   double entry[3] = {0, 0, 0}, exitp[3] = {0, 0, 0};
@@ -278,17 +244,21 @@ static void finish(const double *p0, const wetsum *f, tds_meshclip_result *r)
   }
 }
 
-/* One triangle by the general route (pre: fully wet ones in f). */
+/* One triangle (pre: fully wet ones in f, cut ones into the chunk). */
 static inline void one_tri(const double *xyz, const int *tri, const double *pre, size_t t,
                            const double *dist, const double *p0, const tds_meshclip_plane *pl,
-                           wetsum *f, tds_meshclip_result *r)
+                           wetsum *f, tds_meshclip_result *r, cut_chunk *ch)
 {
   const int *ix = &tri[3 * t];
   double d[3] = {dist[ix[0]], dist[ix[1]], dist[ix[2]]};
   int wet = (d[0] > 0) + (d[1] > 0) + (d[2] > 0);
   if (wet == 0)
     return;
-  if (wet == 3 && pre) { /* det(a-p0, b-p0, c-p0) = det(a,b,c) - p0·(a×b + b×c + c×a) */
+  if (!pre) {
+    clip_tri(xyz, ix, d, p0, pl, r);
+    return;
+  }
+  if (wet == 3) { /* det(a-p0, b-p0, c-p0) = det(a,b,c) - p0·(a×b + b×c + c×a) */
     const double *p = pre + 8 * t;
     double v = p[0] - (p0[0] * p[1] + p0[1] * p[2] + p0[2] * p[3]);
     f->v += v;
@@ -296,7 +266,7 @@ static inline void one_tri(const double *xyz, const int *tri, const double *pre,
     f->a += p[7];
     return;
   }
-  clip_tri(xyz, ix, d, p0, pre ? pre + 8 * t : NULL, pl, r);
+  cut_push(ch, xyz, ix, d, pre + 8 * t, p0, pl, r);
 }
 
 void tds_meshclip(const double *xyz, size_t nvert, const int *tri, const double *pre, size_t ntri,
@@ -310,8 +280,11 @@ void tds_meshclip(const double *xyz, size_t nvert, const int *tri, const double 
   for (size_t v = 0; v < nvert; v++)
     dist[v] = dot3(n, &xyz[3 * v]) - pl->c;
   wetsum f = {0, 0, 0, 0, 0};
+  cut_chunk chunk;
+  chunk.n = 0;
   for (size_t t = 0; t < ntri; t++)
-    one_tri(xyz, tri, pre, t, dist, p0, pl, &f, r);
+    one_tri(xyz, tri, pre, t, dist, p0, pl, &f, r, &chunk);
+  cut_flush(&chunk, p0, pl, r);
   finish(p0, &f, r);
 }
 
@@ -515,28 +488,6 @@ static void add_run(const tds_meshclip_bands *b, size_t t0, size_t t1, const dou
   f->a += x[16];
 }
 
-/* one_tri with the cut triangles into the chunk (pre given). */
-static inline void one_tri_chunk(const double *xyz, const int *tri, const double *pre, size_t t,
-                                 const double *dist, const double *p0,
-                                 const tds_meshclip_plane *pl, wetsum *f, tds_meshclip_result *r,
-                                 cut_chunk *ch)
-{
-  const int *ix = &tri[3 * t];
-  double d[3] = {dist[ix[0]], dist[ix[1]], dist[ix[2]]};
-  int wet = (d[0] > 0) + (d[1] > 0) + (d[2] > 0);
-  if (wet == 0)
-    return;
-  if (wet == 3) {
-    const double *p = pre + 8 * t;
-    double v = p[0] - (p0[0] * p[1] + p0[1] * p[2] + p0[2] * p[3]);
-    f->v += v;
-    f->m0 += v * p[4], f->m1 += v * p[5], f->m2 += v * p[6];
-    f->a += p[7];
-    return;
-  }
-  cut_push(ch, xyz, ix, d, pre + 8 * t, p0, pl, r);
-}
-
 /* tds_meshclip_banded's callbacks for tds_meshclip_scan. */
 typedef struct {
   const tds_meshclip_bands *b;
@@ -570,8 +521,8 @@ static void banded_cut(void *ctx, size_t t)
     const double *x = &c->xyz[3 * vs[i]];
     c->dist[vs[i]] = n0 * x[0] + n1 * x[1] + n2 * x[2] - cc;
   }
-  one_tri_chunk(c->xyz, c->tri, c->pre, t, c->dist, c->p0, c->pl, c->f, c->r, c->ch);
-  one_tri_chunk(c->xyz, c->tri, c->pre, t + 1, c->dist, c->p0, c->pl, c->f, c->r, c->ch);
+  one_tri(c->xyz, c->tri, c->pre, t, c->dist, c->p0, c->pl, c->f, c->r, c->ch);
+  one_tri(c->xyz, c->tri, c->pre, t + 1, c->dist, c->p0, c->pl, c->f, c->r, c->ch);
 }
 
 /* Add 2 h + s into s (the half's integrals twice, the rest once). */
@@ -726,9 +677,9 @@ void tds_meshclip_banded(const tds_meshclip_bands *b, const double *xyz, size_t 
   } else {
     tds_meshclip_scan(wf, b->nring, b->ng, &cx, banded_wet, banded_cut);
   }
-  cut_flush(&chunk, p0, pl, r);
   for (size_t t = b->nband_tri; t < ntri; t++) /* end caps */
-    one_tri(xyz, tri, pre, t, dist, p0, pl, &f, r);
+    one_tri(xyz, tri, pre, t, dist, p0, pl, &f, r, &chunk);
+  cut_flush(&chunk, p0, pl, r);
   finish(p0, &f, r);
   if (half) /* odd in y */
     r->mom[1] = 0, r->wv = 0, r->wuv = 0;
