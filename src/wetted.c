@@ -49,6 +49,7 @@ struct tds_wetted_ws {
   int *gv;
   double *gbox; /* 6 per group: lo x y z, hi x y z (body frame) */
   double *glo, *ghi;
+  unsigned char *ghit; /* groups_reached: the plane in group g's box */
   unsigned *gstamp, astamp; /* D valid for group g when gstamp[g] == astamp */
   double *D;                /* N'.x' of each vertex */
   unsigned char *side;      /* 1: vertex on the + side of the current plane */
@@ -232,12 +233,13 @@ static int build_groups(tds_wetted_ws *w, const tds_mesh *m, tds_error *err)
   w->gbox = malloc(6 * ng * sizeof *w->gbox);
   w->glo = malloc(ng * sizeof *w->glo);
   w->ghi = malloc(ng * sizeof *w->ghi);
+  w->ghit = malloc(ng);
   w->gstamp = calloc(ng, sizeof *w->gstamp);
   w->cand = malloc(ng * sizeof *w->cand);
   int *mark = malloc(w->nvert * sizeof *mark);
   size_t *grp = malloc(w->ntri * sizeof *grp);
-  if (!w->gt0 || !w->gv0 || !w->gt || !w->gbox || !w->glo || !w->ghi || !w->gstamp || !w->cand ||
-      !mark || !grp) {
+  if (!w->gt0 || !w->gv0 || !w->gt || !w->gbox || !w->glo || !w->ghi || !w->ghit || !w->gstamp ||
+      !w->cand || !mark || !grp) {
     free(mark);
     free(grp);
     return tds_error_set(err, TDS_ENOMEM, "wetted: out of memory");
@@ -533,6 +535,7 @@ void tds_wetted_ws_free(tds_wetted_ws *w)
   free(w->gbox);
   free(w->glo);
   free(w->ghi);
+  free(w->ghit);
   free(w->gstamp);
   free(w->D);
   free(w->side);
@@ -1213,13 +1216,24 @@ static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_
 static void groups_reached(const tds_wetted_ws *w, double c, size_t *gfirst, size_t *glast,
                            size_t *nbox)
 {
-  *gfirst = w->ngroup, *glast = 0, *nbox = 0;
-  for (size_t g = 0; g < w->ngroup; g++)
-    if (w->glo[g] <= c && c <= w->ghi[g]) {
-      if (*gfirst == w->ngroup)
-        *gfirst = g;
-      *glast = g, (*nbox)++;
-    }
+  /* the boxes' test in one vector pass, then the first, last and count */
+  const size_t ng = w->ngroup;
+  const double *restrict lo = w->glo, *restrict hi = w->ghi;
+  unsigned char *restrict hit = w->ghit;
+  size_t cnt = 0;
+  for (size_t g = 0; g < ng; g++) {
+    hit[g] = (lo[g] <= c) & (c <= hi[g]);
+    cnt += hit[g];
+  }
+  *gfirst = ng, *glast = 0, *nbox = cnt;
+  if (!cnt)
+    return;
+  const unsigned char *f = memchr(hit, 1, ng);
+  *gfirst = (size_t)(f - hit);
+  size_t g = ng;
+  while (!hit[--g])
+    ;
+  *glast = g;
 }
 
 /* Vertex sides for the groups the plane can reach (their boxes hold c):
@@ -1236,7 +1250,7 @@ static size_t classify(tds_wetted_ws *w, double c, int tie, size_t *gfirst, size
   double lo = c - w->eps, hi = c + w->eps;
   long last = -1; /* ring layout: the rings classified so far (in order) */
   for (size_t g = *gfirst; g < w->ngroup && g <= *glast; g++)
-    if (w->glo[g] <= c && c <= w->ghi[g]) {
+    if (w->ghit[g]) { /* (groups_reached's test) */
       ensure_D(w, g);
       if (w->bands && g >= 1 && g < w->nring) { /* a band: its two rings, each once */
         const size_t ng = w->ng;
