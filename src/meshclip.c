@@ -144,6 +144,11 @@ static inline double sel(uint64_t m, double a, double b)
   return r;
 }
 
+/* Clip the chunk's triangles into r.  With the triangle's invariants pt
+ * (tds_meshclip_precompute) the piece at the lone vertex a (the wet one,
+ * or the dry one) is a triangle (a, pb, pc) of the same orientation and of
+ * area sb sc A; the wet part is that piece, or the whole triangle less it;
+ * the lid runs the cut edge backwards, from the entry to the exit. */
 static void cut_flush(cut_chunk *ch, const double *p0, const tds_meshclip_plane *pl,
                       tds_meshclip_result *r)
 {
@@ -164,23 +169,25 @@ static void cut_flush(cut_chunk *ch, const double *p0, const tds_meshclip_plane 
                  bz = az + sb * (ch->b[2][j] - az) - p02; /* pb */
     const double cx = ax + sc * (ch->c[0][j] - ax) - p00, cy = ay + sc * (ch->c[1][j] - ay) - p01,
                  cz = az + sc * (ch->c[2][j] - az) - p02; /* pc */
-    const double v = (qx * (by * cz - bz * cy) - qy * (bx * cz - bz * cx) + qz * (bx * cy - by * cx)) / 6.0;
+    const double v =
+        (qx * (by * cz - bz * cy) - qy * (bx * cz - bz * cx) + qz * (bx * cy - by * cx)) / 6.0;
     const double area = sb * sc * ch->pt[7][j];
     const double m0 = v * (4 * p00 + qx + bx + cx) / 4.0, m1 = v * (4 * p01 + qy + by + cy) / 4.0,
                  m2 = v * (4 * p02 + qz + bz + cz) / 4.0;
     const double vf =
         (ch->pt[0][j] - (p00 * ch->pt[1][j] + p01 * ch->pt[2][j] + p02 * ch->pt[3][j])) / 6.0;
-    const double n0 = vf * (p00 + ch->pt[4][j]) / 4.0 - m0, n1 = vf * (p01 + ch->pt[5][j]) / 4.0 - m1,
-                 n2 = vf * (p02 + ch->pt[6][j]) / 4.0 - m2;
+    const double n0 = vf * (p00 + ch->pt[4][j]) / 4.0 - m0,
+                 n1 = vf * (p01 + ch->pt[5][j]) / 4.0 - m1,
+                 n2 = vf * (p02 + ch->pt[6][j]) / 4.0 - m2; /* the whole less the corner */
     const uint64_t two = -(uint64_t)ch->two[j]; /* all ones when wet == 2 */
     vv[j] = sel(two, vf - v, v);
     aa[j] = sel(two, ch->pt[7][j] - area, area);
     mm[0][j] = sel(two, n0, m0), mm[1][j] = sel(two, n1, m1), mm[2][j] = sel(two, n2, m2);
-    /* the lid edge, run backwards: from the entry to the exit */
+    /* the lid edge: entry A, exit B */
     const double Ax = sel(two, bx, cx), Ay = sel(two, by, cy), Az = sel(two, bz, cz);
     const double Bx = sel(two, cx, bx), By = sel(two, cy, by), Bz = sel(two, cz, bz);
-    const double u0 = e0 * Ax + e1 * Ay + e2 * Az + p03, v0 = f0 * Ax + f1 * Ay + f2 * Az + p04;
-    const double u1 = e0 * Bx + e1 * By + e2 * Bz + p03, v1 = f0 * Bx + f1 * By + f2 * Bz + p04;
+    const double u0 = e0 * Ax + e1 * Ay + e2 * Az + p03, v0 = f0 * Ax + f1 * Ay + f2 * Az + p04,
+                 u1 = e0 * Bx + e1 * By + e2 * Bz + p03, v1 = f0 * Bx + f1 * By + f2 * Bz + p04;
     const double cr = u0 * v1 - u1 * v0;
     lw[0][j] = cr / 2;
     lw[1][j] = (u0 + u1) * cr / 6;
