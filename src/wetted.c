@@ -71,6 +71,7 @@ struct tds_wetted_ws {
   int mirror;           /* ring vertex (r, ng-1-k) is the mirror image (y -> -y) of (r, k),
                          * the quads' diagonals mirrored too */
   int sym_att;          /* the current attitude keeps that symmetry (see mirror_arc) */
+  double zdry;          /* section_at: z below which a point is above any surface (single_loop) */
   /* per attitude */
   tds_frame f;
   double N[3];
@@ -1159,6 +1160,32 @@ static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_
     return 0;
   const unsigned char *sd = w->side;
   const size_t ra = gfirst - 1, rb = glast, ng = w->ng;
+  /* The loop's points lie on edges between vertices of rings ra .. rb: when
+   * their boxes are wholly above the highest the surface can be (w->zdry,
+   * margin included), so is the loop, and the section is dry: an empty
+   * loop (clip_loop finds nothing, as it would on every point).  (Maxima
+   * by comparison: a libm fmax call here was measured slow.) */
+  {
+    const double *rr = w->f.r;
+    double zmax = -INFINITY;
+    for (size_t r = ra; r <= rb; r++) {
+      const double *bx = &w->rbox[6 * r];
+      double z = w->f.t[2] - w->h_g;
+      for (int k = 0; k < 3; k++) {
+        const double u = rr[6 + k] * bx[k], v = rr[6 + k] * bx[3 + k];
+        z += u > v ? u : v;
+      }
+      zmax = z > zmax ? z : zmax;
+    }
+    if (zmax < w->zdry) {
+      w->ln = 0;
+      w->nl = 1;
+      w->ls[0] = 0;
+      w->ls[1] = 0;
+      *shortcut = 2;
+      return 1;
+    }
+  }
   const int *ec = column_bands(w, ra, rb, ng);
   if (!ec)
     return 0;
@@ -1912,6 +1939,8 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
     return TDS_ENOMEM;
   if (!half) {
     info->shortcut = 0;
+    /* (single_loop's test for a section wholly above the surface) */
+    w->zdry = -(s.wave ? s.eta0 : 0.0) - 1e-9 * w->scale;
     if ((ring >= 0 ? ring_loop(w, (size_t)ring) : cut_loops(w, c, tie, &info->shortcut)) != TDS_OK)
       return TDS_ENOMEM;
     w->an = 0;

@@ -1392,6 +1392,28 @@ static void single_sweep(tds_wetted_ws *w1, tds_wetted_ws *w2, double L, double 
         route_same(w1, w2, xi, n % 4 == 0 ? &wv : NULL, 0.11 * n, 2, taken, same);
         n++;
       }
+  /* Appendix A attitudes, where the raised end's sections leave the water
+   * (the route's test on the rings' boxes finds them dry without cutting) */
+  for (int p = -20; p <= 20; p += 40)
+    for (int y = -20; y <= 20; y += 20)
+      for (int wave = 0; wave < 2; wave++) {
+        double xi[6];
+        deg(xi, 0, 0, 0.1 * T * y / 20, 5 * wave, p, y);
+        route_same(w1, w2, xi, wave ? &wv : NULL, 0.3, 2, taken, same);
+      }
+}
+
+/* Sections of w at xi (calm water) that took shortcut 2 and are dry. */
+static int single_dry(tds_wetted_ws *w, const double xi[6])
+{
+  const tds_section *s;
+  const tds_wetted_info *in;
+  tds_error e;
+  tds_wetted_sections(w, xi, NULL, 0, &s, NULL, &in, &e);
+  int k = 0;
+  for (size_t i = 0; i < tds_wetted_nsections(w); i++)
+    k += in[i].shortcut == 2 && (s[i].flags & TDS_SEC_DRY) && in[i].loops == 1;
+  return k;
 }
 
 static void test_single(const char *path)
@@ -1428,11 +1450,14 @@ static void test_single(const char *path)
       single_sweep(f1, f2, rp.L, rp.T, &ftaken, &fsame);
     }
   }
+  double xa[6];
+  deg(xa, 0, 0, 0, 0, 20, 20);
+  int dry = single_dry(rp.w, xa);
   char id[64];
   snprintf(id, sizeof id, "wetted-single-%s-1", hull_tag(path));
-  check_true(id, same && taken > 1000,
-             "%s: single-loop route (%d sections, roll/pitch/yaw/heave, calm and wave) = general walk bit for bit",
-             path, taken);
+  check_true(id, same && taken > 1000 && dry > 0,
+             "%s: single-loop route (%d sections, roll/pitch/yaw/heave, calm and wave; %d dry at "
+             "pitch and yaw 20) = general walk bit for bit", path, taken, dry);
   id[strlen(id) - 1] = '2';
   check_true(id, fsame && ftaken > 1000,
              "%s, mirror image stored the other way round: single-loop route (%d sections) = general walk bit for bit",
