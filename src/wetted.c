@@ -1482,6 +1482,52 @@ static int closed_piece(tds_wetted_ws *w, const tds_pt *p, const unsigned char *
   return TDS_OK;
 }
 
+/* The arcs of loop p[0 .. m-1] from dry point s0 round to it, when the
+ * surface is crossed only at the loop's points' sides (calm water: f = z
+ * is linear along an edge; a wave with one sample per edge): each arc is
+ * the intercept on the edge into the water, the wet run and the intercept
+ * on the edge out, its segment types those of the edges into its points
+ * and out of its last (ty[b] of every edge a -> b with a wet end).  Wet
+ * means f > 0 (f = z when f is NULL); the intercepts from fval at both
+ * ends, as the wave's sample walk takes them. */
+static int clip_runs(tds_wetted_ws *w, const tds_pt *p, const unsigned char *ty, const double *f,
+                     size_t m, size_t s0, const surface *s)
+{
+  int ok = 1;
+  GROW(w->ap, w->acap, w->an + 2 * m, ok);
+  GROW(w->arcs, w->arccap, w->narc + m / 2 + 1, ok);
+  if (!ok)
+    return TDS_ENOMEM;
+#define WET(j) (f ? f[j] > 0 : p[j].z > 0)
+  size_t i = 0; /* edges s0+i -> s0+i+1 (mod m) done */
+  size_t a = s0, b = s0 + 1 == m ? 0 : s0 + 1;
+#define NEXT() (a = b, b = b + 1 == m ? 0 : b + 1, i++)
+  while (i < m) {
+    while (i < m && !WET(b)) /* dry -> dry */
+      NEXT();
+    if (i == m)
+      break;
+    arc_rec *r = &w->arcs[w->narc++];
+    r->start = w->an, r->n = 0, r->area = 0, r->closed = 0;
+    tds_pt *o = w->ap + w->an;
+    *o++ = intercept(s, p[a], p[b], fval(s, p[a]), fval(s, p[b]));
+    unsigned seg = 0;
+    do { /* into the water, then wet -> wet */
+      seg |= ty[b];
+      *o++ = p[b];
+      NEXT();
+    } while (WET(b));
+    *o++ = intercept(s, p[a], p[b], fval(s, p[a]), fval(s, p[b])); /* out (b is dry) */
+    r->seg = seg | ty[b];
+    NEXT();
+    w->an = (size_t)(o - w->ap);
+    r->n = w->an - r->start;
+  }
+#undef NEXT
+#undef WET
+  return TDS_OK;
+}
+
 /* Clip loop l into wet arcs appended to w->arcs. */
 static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
 {
@@ -1493,47 +1539,13 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
     return TDS_OK;
   if (!s->wave) {
     /* calm water: f = z (fval's z - 0) is linear along an edge, one
-     * crossing at most; at most m points and m intercepts.  From the first
-     * dry point s0 round to it: each arc is the intercept on the edge into
-     * the water, the wet run and the intercept on the edge out; its segment
-     * types are those of the edges into its points and out of its last
-     * (ty[b] of every edge a -> b with a wet end). */
+     * crossing at most: the runs from the first dry point */
     size_t s0 = 0;
     while (s0 < m && p[s0].z > 0)
       s0++;
     if (s0 == m) /* submerged: the whole loop is one closed piece */
       return closed_piece(w, p, ty, m);
-    int ok = 1;
-    GROW(w->ap, w->acap, w->an + 2 * m, ok);
-    GROW(w->arcs, w->arccap, w->narc + m / 2 + 1, ok);
-    if (!ok)
-      return TDS_ENOMEM;
-    size_t i = 0; /* edges s0+i -> s0+i+1 (mod m) done */
-    size_t a = s0, b = s0 + 1 == m ? 0 : s0 + 1;
-#define NEXT() (a = b, b = b + 1 == m ? 0 : b + 1, i++)
-    while (i < m) {
-      while (i < m && !(p[b].z > 0)) /* dry -> dry */
-        NEXT();
-      if (i == m)
-        break;
-      arc_rec *r = &w->arcs[w->narc++];
-      r->start = w->an, r->n = 0, r->area = 0, r->closed = 0;
-      tds_pt *o = w->ap + w->an;
-      *o++ = intercept(s, p[a], p[b], p[a].z, p[b].z);
-      unsigned seg = 0;
-      do { /* into the water, then wet -> wet */
-        seg |= ty[b];
-        *o++ = p[b];
-        NEXT();
-      } while (p[b].z > 0);
-      *o++ = intercept(s, p[a], p[b], p[a].z, p[b].z); /* out (b is dry: s0 at the latest) */
-      r->seg = seg | ty[b];
-      NEXT();
-      w->an = (size_t)(o - w->ap);
-      r->n = w->an - r->start;
-    }
-#undef NEXT
-    return TDS_OK;
+    return clip_runs(w, p, ty, NULL, m, s0, s);
   }
   /* Under the wave |z_s| <= eta0, so a point deeper than eta0 is wet and
    * one higher than eta0 dry: f = z stands in for its sign, the surface is
@@ -1548,6 +1560,14 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
       nwet++;
     else if (s0 == m)
       s0 = j;
+  }
+  if (nwet < m) { /* every edge one sample (under half a radian of wave phase): the runs */
+    int one = 1;
+    for (size_t j = 0; j + 1 < m; j++)
+      one &= fabs(s->ky * (p[j + 1].y - p[j].y)) * 2.0 < 1; /* (edge_samples' test) */
+    one &= fabs(s->ky * (p[0].y - p[m - 1].y)) * 2.0 < 1;
+    if (one)
+      return clip_runs(w, p, ty, f, m, s0, s);
   }
   int in = 0; /* inside an open arc */
   /* Wave: each edge is sampled so that no crest or trough between two
