@@ -1656,7 +1656,7 @@ static double dist2(tds_pt a, tds_pt b)
  * definitions: ends sorted by y, beam = chord between the ends, draught =
  * deepest point, girth = contour length, area and centroid closed by the
  * chord), in one pass with sqrt instead of hypot: this is the hot path. */
-static void measure(const tds_pt *p, size_t n, double x, tds_section_props *pr)
+static void measure(const tds_pt *p, size_t n, double x, tds_section_props *pr, double open[3])
 {
   memset(pr, 0, sizeof *pr);
   pr->x = x;
@@ -1675,6 +1675,8 @@ static void measure(const tds_pt *p, size_t n, double x, tds_section_props *pr)
       zmax = u->z;
     if (i + 1 < n)
       girth += sqrt(dist2(*u, *v));
+    if (i + 1 == n) /* the sums without the closing chord: contour_moments' */
+      open[0] = sa, open[1] = sy, open[2] = sz;
     double c = u->y * v->z - v->y * u->z;
     sa += c, sy += (u->y + v->y) * c, sz += (u->z + v->z) * c;
   }
@@ -2106,14 +2108,17 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
   info->flags = flags;
   /* properties */
   tds_section_props *pr = &info->props;
-  measure(out->p, out->n, out->x, pr); /* = tds_section_measure (chord closure) */
+  double open[3] = {0, 0, 0}; /* (the polygon sums without the closing chord) */
+  measure(out->p, out->n, out->x, pr, open); /* = tds_section_measure (chord closure) */
   if (closed) {
     pr->beam = 0;
     pr->y_port = pr->y_stbd = out->p[0].y;
     pr->z_port = pr->z_stbd = out->p[0].z;
-  } else if (s.wave) {
-    double a, my, mz;
-    contour_moments(out->p, out->n, &s, &a, &my, &mz);
+  } else if (s.wave) { /* contour_moments, its polygon sums from measure's */
+    double a = 0.5 * open[0], my = open[1] / 6.0, mz = open[2] / 6.0;
+    double ca, cy, cz;
+    surface_moments(&s, out->p[out->n - 1].y, out->p[0].y, &ca, &cy, &cz);
+    a += ca, my += cy, mz += cz;
     pr->area = fabs(a);
     if (a != 0)
       pr->cy = my / a, pr->cz = mz / a;
