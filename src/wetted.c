@@ -1528,6 +1528,41 @@ static int clip_runs(tds_wetted_ws *w, const tds_pt *p, const unsigned char *ty,
   return TDS_OK;
 }
 
+/* A range [zlo, zhi] holding the wave surface z_s(y) = -eta0 cos(phi0 +
+ * ky y) as evaluated at every y of p[0 .. n-1], padded for rounding: the
+ * phases run over [phi(ymin), phi(ymax)] (phi is monotone in y, also in
+ * floating point), and the cosine's range there is its ends' values, or 1
+ * or -1 where the interval (widened for rounding) holds a crest or trough;
+ * at least 2 pi wide, the whole [-eta0, eta0]. */
+static void surface_band(const surface *s, const tds_pt *p, size_t n, double *zlo, double *zhi)
+{
+  const double e = s->eta0, pad = 1e-12 * e;
+  *zlo = -e - pad, *zhi = e + pad;
+  if (n == 0)
+    return;
+  double ymin = p[0].y, ymax = p[0].y;
+  for (size_t j = 1; j < n; j++) {
+    ymin = p[j].y < ymin ? p[j].y : ymin;
+    ymax = p[j].y > ymax ? p[j].y : ymax;
+  }
+  double a = s->phi0 + s->ky * ymin, b = s->phi0 + s->ky * ymax;
+  if (a > b) {
+    double t = a;
+    a = b, b = t;
+  }
+  if (!(b - a < 6.0)) /* (under 2 pi with room) */
+    return;
+  const double two_pi = 2 * TDS_PI, wid = 1e-9 + 1e-14 * (fabs(a) + fabs(b)); /* (rounding of the tests) */
+  const double lo = a - wid, hi = b + wid;
+  double ca = cos(a), cb = cos(b);
+  double cmax = ca > cb ? ca : cb, cmin = ca < cb ? ca : cb;
+  if (ceil(lo / two_pi) * two_pi <= hi) /* a crest of cos inside */
+    cmax = 1;
+  if (ceil((lo - TDS_PI) / two_pi) * two_pi + TDS_PI <= hi) /* a trough */
+    cmin = -1;
+  *zlo = -e * cmax - pad, *zhi = -e * cmin + pad;
+}
+
 /* Clip loop l into wet arcs appended to w->arcs. */
 static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
 {
@@ -1547,15 +1582,18 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
       return closed_piece(w, p, ty, m);
     return clip_runs(w, p, ty, NULL, m, s0, s);
   }
-  /* Under the wave |z_s| <= eta0, so a point deeper than eta0 is wet and
-   * one higher than eta0 dry: f = z stands in for its sign, the surface is
-   * evaluated for the points between, and the intercepts take exact values
-   * at both ends (fval again). */
+  /* Under the wave the surface at these points lies in [zlo, zhi]
+   * (surface_band): a point deeper than zhi is wet and one higher than zlo
+   * dry, and z - zhi or z - zlo stands in for the sign of its f (all that
+   * is asked of a vertex's f below); the surface is evaluated for the
+   * points between, and the intercepts take exact values at both ends
+   * (fval again). */
   size_t nwet = 0, s0 = m;
-  const double band = s->eta0;
+  double zlo, zhi;
+  surface_band(s, p, m, &zlo, &zhi);
   for (size_t j = 0; j < m; j++) {
     double z = p[j].z;
-    f[j] = z <= band && z >= -band ? fval(s, p[j]) : z;
+    f[j] = z > zhi ? z - zhi : z < zlo ? z - zlo : fval(s, p[j]);
     if (f[j] > 0)
       nwet++;
     else if (s0 == m)
