@@ -104,6 +104,7 @@ void tds_wetted_opts_default(tds_wetted_opts *o)
   o->tol_rel = 1e-9;
   o->piece_rel = 1e-9;
   o->walk_only = 0;
+  o->plain_clip = 0;
   o->end_rings = 0;
 }
 
@@ -1589,8 +1590,9 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
    * points between, and the intercepts take exact values at both ends
    * (fval again). */
   size_t nwet = 0, s0 = m;
-  double zlo, zhi;
-  surface_band(s, p, m, &zlo, &zhi);
+  double zlo = -INFINITY, zhi = INFINITY;
+  if (!w->opts.plain_clip)
+    surface_band(s, p, m, &zlo, &zhi);
   for (size_t j = 0; j < m; j++) {
     double z = p[j].z;
     f[j] = z > zhi ? z - zhi : z < zlo ? z - zlo : fval(s, p[j]);
@@ -1599,7 +1601,8 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
     else if (s0 == m)
       s0 = j;
   }
-  if (nwet < m) { /* every edge one sample (under half a radian of wave phase): the runs */
+  if (nwet < m && !w->opts.plain_clip) { /* every edge one sample (under half a radian of
+                                            * wave phase): the runs */
     int one = 1;
     for (size_t j = 0; j + 1 < m; j++)
       one &= fabs(s->ky * (p[j + 1].y - p[j].y)) * 2.0 < 1; /* (edge_samples' test) */

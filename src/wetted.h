@@ -129,6 +129,9 @@ typedef struct {
   double tol_rel;   /* merge points closer than tol_rel * Lpp (1e-9) */
   double piece_rel; /* pieces below piece_rel * the largest are noise (1e-9) */
   int walk_only;    /* 1: never take the ring-band shortcut (tests; default 0) */
+  int plain_clip;   /* 1: under a wave, evaluate the surface at every loop point and
+                       always walk the edges' samples (tests; default 0: the same
+                       result with the shortcuts of clip_loop) */
   int end_rings;    /* 1: a plane through an end ring (the first or last section of
                        the hull) takes the ring itself, moved rigidly, instead of
                        cutting the mesh (default 0: the exact cut).  A plane exactly

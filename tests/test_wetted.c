@@ -1480,6 +1480,63 @@ static int same_sections(const tds_section *a, const tds_section *b, size_t n)
   return 1;
 }
 
+/* The wave clipping's shortcuts (the surface evaluated only within its
+ * range over the loop's phases, the runs for loops of one sample per edge)
+ * against the plain clip (plain_clip: the surface at every point, the
+ * sample walk always), bit for bit: points, flags, properties, pieces and
+ * the hydrodynamic contours, over eight headings, two heights (L/50, L/20),
+ * two lengths (L, L/4: many samples per edge), phases to 10^4 s and
+ * general attitudes. */
+static void test_plain_clip(const char *path)
+{
+  tds_hull *h = load(path);
+  if (!h)
+    return;
+  tds_wetted_ws *w1 = tds_wetted_ws_new(h), *w2 = tds_wetted_ws_new(h);
+  if (w1 && w2) {
+    tds_wetted_opts o;
+    tds_wetted_opts_default(&o);
+    o.plain_clip = 1;
+    tds_wetted_set_opts(w2, &o);
+    const double L = tds_hull_lpp(h), T = tds_hull_loading(h)->draught;
+    int same = 1, wet = 0, n = 0;
+    tds_error e;
+    for (int hd = 0; hd < 8; hd++)
+      for (int q = 0; q < 4; q++) {
+        double lam = q & 1 ? L / 4 : L, k = 2 * TDS_PI / lam;
+        tds_wave wv;
+        tds_wave_init(&wv, q & 2 ? L / 20 : L / 50, sqrt(9.81 * k), hd * 45 * TDS_DEG, 0.3, 9.81, &e);
+        for (int a = 0; a < 6; a++, n++) {
+          double xi[6];
+          deg(xi, 0, 0.003 * L * (a % 3 - 1), 0.2 * T * (a % 5 - 2), 12.0 * (a % 5 - 2),
+              3.0 * (a % 3 - 1), 5.0 * (a % 4 - 1.5));
+          double t = a == 5 ? 1e4 + 0.7 * n : 0.37 * n;
+          const tds_section *s1, *s2, *h1, *h2;
+          const tds_wetted_info *i1, *i2;
+          tds_wetted_sections(w1, xi, &wv, t, &s1, &h1, &i1, &e);
+          tds_wetted_sections(w2, xi, &wv, t, &s2, &h2, &i2, &e);
+          for (size_t i = 0; i < tds_wetted_nsections(w1); i++) {
+            wet += s1[i].n > 0;
+            same &= i1[i].pieces == i2[i].pieces &&
+                    memcmp(&i1[i].props, &i2[i].props, sizeof i1[i].props) == 0 &&
+                    memcmp(&i1[i].area_dropped, &i2[i].area_dropped, sizeof(double)) == 0;
+          }
+          same &= same_sections(s1, s2, tds_wetted_nsections(w1)) &&
+                  same_sections(h1, h2, tds_wetted_nsections(w1));
+        }
+      }
+    char id[64];
+    snprintf(id, sizeof id, "wetted-plainclip-%s", hull_tag(path));
+    check_true(id, same && wet > 1000,
+               "%s, waves at 8 headings, 2 heights, 2 lengths, phases to 1e4 s: the clipping's "
+               "shortcuts = the plain clip bit for bit (%d wet sections)", path, wet);
+  }
+  tds_wetted_ws_free(w1);
+  tds_wetted_ws_free(w2);
+  tds_hull_free(h);
+}
+
+
 /* The AVX2 variant of the wetted sections (cpu.h) against the baseline:
  * 3 hulls x 200 attitudes (heave, roll to 60, pitch and yaw to 30 degrees;
  * every fourth in a wave at 135 degrees) on twin workspaces, both section
@@ -1572,6 +1629,9 @@ int main(void)
   test_single("hulls/box.hull");
   test_single("hulls/wigley.hull");
   test_single("hulls/series60.hull");
+  test_plain_clip("hulls/box.hull");
+  test_plain_clip("hulls/wigley.hull");
+  test_plain_clip("hulls/series60.hull");
   test_isa();
   return check_summary();
 }
