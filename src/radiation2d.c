@@ -526,12 +526,11 @@ typedef long long vli __attribute__((vector_size(32)));
 typedef v2d vl;
 typedef long long vli __attribute__((vector_size(16)));
 #endif
-static inline vl ldl(const double *p)
-{
-  vl v;
-  memcpy(&v, p, sizeof v);
-  return v;
-}
+#ifdef __AVX__
+static inline vl ldl(const double *p) { return ld4(p); }
+#else
+static inline vl ldl(const double *p) { return ld2(p); }
+#endif
 static inline vl bcl(double x)
 {
   vl v;

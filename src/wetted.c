@@ -71,7 +71,6 @@ struct tds_wetted_ws {
   int mirror;           /* ring vertex (r, ng-1-k) is the mirror image (y -> -y) of (r, k),
                          * the quads' diagonals mirrored too */
   int sym_att;          /* the current attitude keeps that symmetry (see mirror_arc) */
-  double zdry;          /* section_at: z below which a point is above any surface (single_loop) */
   /* per attitude */
   tds_frame f;
   double N[3];
@@ -1071,34 +1070,13 @@ static size_t column_edges(const unsigned char *restrict sd, const unsigned char
   return n;
 }
 
-/* The single loop's cut edges in ring order (see single_loop): column 0's
- * crossing, quad column 0's cuts, column 1's crossing, ..., columns 0 ..
- * kn-1, and round to column 0 again when wrap.  Returns the count. */
-static size_t loop_edges(const unsigned char *restrict sd, const unsigned char *restrict diag,
-                         const unsigned char *restrict ty, size_t ng, size_t kn, int wrap,
-                         const int *restrict ec, int *restrict ea, int *restrict eb,
-                         unsigned char *restrict et)
-{
-  size_t n = 0;
-  for (size_t k = 0; k < kn; k++) {
-    if (k + 1 == kn && !wrap) {
-      const size_t e = (size_t)ec[k];
-      ea[n] = (int)(e * ng + k), eb[n] = (int)((e + 1) * ng + k);
-      et[n++] = ty[2 * (k == 0 ? ng - 1 : k - 1)];
-      break;
-    }
-    n += column_edges(sd, diag, ty, ng, k, (size_t)ec[k], (size_t)ec[k + 1 < kn ? k + 1 : 0],
-                      ea + n, eb + n, et + n);
-  }
-  return n;
-}
-
-/* The cut points of loop_edges' list (columns 0 .. kn-1, round to column
- * 0 again when wrap) into R in that order, the segment types into T;
- * returns the count.  A run of quad columns that stay in one band, with
- * the same diagonal type and not the one round the deck to column 0, is
- * cut by cut_run (its edges' ends are consecutive vertices); the others
- * column by column from loop_edges' list. */
+/* The cut points of the loop in ring order — column k's crossing, then
+ * quad column k's cuts (column_edges), for columns 0 .. kn-1 and round to
+ * column 0 again when wrap — into R, the segment types into T; returns
+ * the count.  A run of quad columns that stay in one band, with the same
+ * diagonal type and not the one round the deck to column 0, is cut by
+ * cut_run (its edges' ends are consecutive vertices); the others column by
+ * column from column_edges' list. */
 static size_t loop_points(tds_wetted_ws *w, double c, const int *restrict ec, size_t ra, size_t kn,
                           int wrap, tds_pt *restrict R, unsigned char *restrict T)
 {
@@ -1124,7 +1102,7 @@ static size_t loop_points(tds_wetted_ws *w, double c, const int *restrict ec, si
       continue;
     }
     /* column k and quad column k (to column k+1, or round to column 0):
-     * loop_edges' list for columns k .. k+1 less column k+1's edge */
+     * column_edges' list */
     int *ea = w->ea, *eb = w->eb; /* (scratch for one column's edges) */
     const int last = k + 1 == kn;
     size_t m;
@@ -1146,7 +1124,7 @@ static size_t loop_points(tds_wetted_ws *w, double c, const int *restrict ec, si
  * (*shortcut = 2): what the walk from quad 0 of the band where column 0
  * crosses gives, the same points in the same order, found from the
  * layout instead of triangle by triangle.  In ring order the loop is
- * column 0's crossing, quad column 0's cuts (loop_edges), column 1's
+ * column 0's crossing, quad column 0's cuts (column_edges), column 1's
  * crossing, ..., quad column ng-1's (the deck); the walk runs that way
  * round, or the other way when the triangles are stored flipped, and
  * starts at its first triangle's exit edge: the list is turned to start
@@ -1155,14 +1133,14 @@ static size_t loop_points(tds_wetted_ws *w, double c, const int *restrict ec, si
  * turned.  Returns 1 (loop in lp/lt), -1 out of memory, 0 to fall back to
  * the search. */
 static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_t glast, size_t nbox,
-                       int *shortcut)
+                       double zdry, int *shortcut)
 {
   if (!one_loop_layout(w, c, tie, gfirst, glast, nbox, w->ng, w->rplus)) /* after classify */
     return 0;
   const unsigned char *sd = w->side;
   const size_t ra = gfirst - 1, rb = glast, ng = w->ng;
   /* The loop's points lie on edges between vertices of rings ra .. rb: when
-   * their boxes are wholly above the highest the surface can be (w->zdry,
+   * their boxes are wholly above the highest the surface can be (zdry,
    * margin included), so is the loop, and the section is dry: an empty
    * loop (clip_loop finds nothing, as it would on every point).  (Maxima
    * by comparison: a libm fmax call here was measured slow.) */
@@ -1178,7 +1156,7 @@ static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_
       }
       zmax = z > zmax ? z : zmax;
     }
-    if (zmax < w->zdry) {
+    if (zmax < zdry) {
       w->ln = 0;
       w->nl = 1;
       w->ls[0] = 0;
@@ -1208,7 +1186,10 @@ static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_
    * (column 0, quad column 0, column 1) */
   int *ea = w->ea, *eb = w->eb;
   const unsigned char *ty = &w->ttype[2 * (ra * ng)];
-  size_t m0 = loop_edges(sd, w->diag, ty, ng, 2, 0, ec, ea, eb, w->et), i0 = 0;
+  size_t m0 = column_edges(sd, w->diag, ty, ng, 0, (size_t)ec[0], (size_t)ec[1], ea, eb, w->et);
+  ea[m0] = ec[1] * (int)ng + 1, eb[m0] = (ec[1] + 1) * (int)ng + 1; /* column 1's crossing */
+  m0++;
+  size_t i0 = 0;
   while (i0 < m0 && !(ea[i0] == A && eb[i0] == B))
     i0++;
   if (i0 == m0) /* cannot happen: that edge is on the loop */
@@ -1343,7 +1324,7 @@ static long ring_through(const tds_wetted_ws *w, double c, int tie)
   return band >= 0 ? ring_in_plane(w, band, c) : -1;
 }
 
-static int cut_loops(tds_wetted_ws *w, double c, int tie, int *shortcut)
+static int cut_loops(tds_wetted_ws *w, double c, int tie, double zdry, int *shortcut)
 {
   *shortcut = 0;
   if (++w->tstamp == 0) {
@@ -1365,7 +1346,7 @@ static int cut_loops(tds_wetted_ws *w, double c, int tie, int *shortcut)
     return band_loop(w, (size_t)band, c);
   }
   size_t gfirst, glast, nbox, nc = classify(w, c, tie, &gfirst, &glast, &nbox);
-  int one = nc ? single_loop(w, c, tie, gfirst, glast, nbox, shortcut) : 0;
+  int one = nc ? single_loop(w, c, tie, gfirst, glast, nbox, zdry, shortcut) : 0;
   if (one)
     return one > 0 ? TDS_OK : TDS_ENOMEM;
   for (size_t k = 0; k < nc; k++) {
@@ -2002,9 +1983,10 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
     return TDS_ENOMEM;
   if (!half) {
     info->shortcut = 0;
-    /* (single_loop's test for a section wholly above the surface) */
-    w->zdry = -(s.wave ? s.eta0 : 0.0) - 1e-9 * w->scale;
-    if ((ring >= 0 ? ring_loop(w, (size_t)ring) : cut_loops(w, c, tie, &info->shortcut)) != TDS_OK)
+    /* z below which a point is above any surface (single_loop's dry test) */
+    const double zdry = -(s.wave ? s.eta0 : 0.0) - 1e-9 * w->scale;
+    if ((ring >= 0 ? ring_loop(w, (size_t)ring) : cut_loops(w, c, tie, zdry, &info->shortcut)) !=
+        TDS_OK)
       return TDS_ENOMEM;
     w->an = 0;
     w->narc = 0;
