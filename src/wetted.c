@@ -1674,10 +1674,56 @@ static double dist2(tds_pt a, tds_pt b)
   return dy * dy + dz * dz;
 }
 
+/* Two doubles in one vector register (GCC/Clang vector extension; SSE2 on
+ * x86-64, NEON on arm64), loaded by memcpy: any alignment. */
+typedef double v2d __attribute__((vector_size(16)));
+typedef long long v2l __attribute__((vector_size(16)));
+static inline v2d ld2(const double *p)
+{
+  v2d v;
+  memcpy(&v, p, sizeof v);
+  return v;
+}
+static inline v2d sqrt2(v2d x)
+{
+#if defined(__SSE2__)
+  return __builtin_ia32_sqrtpd(x); /* (correctly rounded, as sqrt) */
+#else
+  return (v2d){sqrt(x[0]), sqrt(x[1])};
+#endif
+}
+/* lanes of a where a > b, of b elsewhere (the scalar maximum's rule) */
+static inline v2d max2(v2d a, v2d b)
+{
+  v2l m = a > b, ai, bi;
+  memcpy(&ai, &a, sizeof ai);
+  memcpy(&bi, &b, sizeof bi);
+  ai = (ai & m) | (bi & ~m);
+  memcpy(&a, &ai, sizeof a);
+  return a;
+}
+
+/* One edge's terms into lane sums: the cross product c, its moments and
+ * the length (the contour's polygon sums and girth). */
+typedef struct {
+  v2d sa, sy, sz, g, zmax;
+} edge_sums;
+static inline void edge_terms(edge_sums *e, v2d uy, v2d uz, v2d vy, v2d vz)
+{
+  v2d c = uy * vz - vy * uz, dy = uy - vy, dz = uz - vz;
+  e->sa += c, e->sy += (uy + vy) * c, e->sz += (uz + vz) * c;
+  e->g += sqrt2(dy * dy + dz * dz);
+  e->zmax = max2(uz, e->zmax);
+}
+
 /* The properties tds_section_measure gives for a wetted contour (same
  * definitions: ends sorted by y, beam = chord between the ends, draught =
  * deepest point, girth = contour length, area and centroid closed by the
- * chord), in one pass with sqrt instead of hypot: this is the hot path. */
+ * chord), in one pass: this is the hot path.  The open contour's edges
+ * are summed in four interleaved lanes (edge i in lane i mod 4, two
+ * vector registers of two, the same in every build), added pairwise at
+ * the end, then the closing chord: the sums differ from one running sum
+ * by rounding (a few ulp), not the maxima. */
 static void measure(const tds_pt *p, size_t n, double x, tds_section_props *pr, double open[3])
 {
   memset(pr, 0, sizeof *pr);
@@ -1690,8 +1736,29 @@ static void measure(const tds_pt *p, size_t n, double x, tds_section_props *pr, 
   else
     pr->y_port = b->y, pr->z_port = b->z, pr->y_stbd = a->y, pr->z_stbd = a->z;
   pr->beam = sqrt(dist2(*a, *b));
-  double zmax = p[0].z, girth = 0, sa = 0, sy = 0, sz = 0;
-  for (size_t i = 0; i < n; i++) {
+  const v2d zero = {0, 0}, z0 = {p[0].z, p[0].z};
+  edge_sums e0 = {zero, zero, zero, zero, z0}, e1 = e0;
+  size_t i = 0;
+  for (; i + 5 <= n; i += 4) { /* edges i .. i+3 (points i .. i+4) */
+    v2d q0 = ld2(&p[i].y), q1 = ld2(&p[i + 1].y), q2 = ld2(&p[i + 2].y), q3 = ld2(&p[i + 3].y),
+        q4 = ld2(&p[i + 4].y);
+    v2d y01 = __builtin_shuffle(q0, q1, (v2l){0, 2}), z01 = __builtin_shuffle(q0, q1, (v2l){1, 3});
+    v2d y12 = __builtin_shuffle(q1, q2, (v2l){0, 2}), z12 = __builtin_shuffle(q1, q2, (v2l){1, 3});
+    v2d y23 = __builtin_shuffle(q2, q3, (v2l){0, 2}), z23 = __builtin_shuffle(q2, q3, (v2l){1, 3});
+    v2d y34 = __builtin_shuffle(q3, q4, (v2l){0, 2}), z34 = __builtin_shuffle(q3, q4, (v2l){1, 3});
+    edge_terms(&e0, y01, z01, y12, z12);
+    edge_terms(&e1, y23, z23, y34, z34);
+  }
+  double zmax = -INFINITY;
+  for (int k = 0; k < 2; k++) {
+    zmax = e0.zmax[k] > zmax ? e0.zmax[k] : zmax;
+    zmax = e1.zmax[k] > zmax ? e1.zmax[k] : zmax;
+  }
+  double sa = (e0.sa[0] + e0.sa[1]) + (e1.sa[0] + e1.sa[1]);
+  double sy = (e0.sy[0] + e0.sy[1]) + (e1.sy[0] + e1.sy[1]);
+  double sz = (e0.sz[0] + e0.sz[1]) + (e1.sz[0] + e1.sz[1]);
+  double girth = (e0.g[0] + e0.g[1]) + (e1.g[0] + e1.g[1]);
+  for (; i < n; i++) { /* the last open edges, then the closing chord n-1 -> 0 */
     const tds_pt *u = &p[i], *v = &p[i + 1 < n ? i + 1 : 0];
     if (u->z > zmax)
       zmax = u->z;
