@@ -104,6 +104,7 @@ void tds_wetted_opts_default(tds_wetted_opts *o)
   o->piece_rel = 1e-9;
   o->walk_only = 0;
   o->plain_clip = 0;
+  o->plain_clean = 0;
   o->end_rings = 0;
 }
 
@@ -1822,13 +1823,91 @@ static int inline_point(tds_pt a, tds_pt b, tds_pt q, double tol)
   return cr * cr <= tol * tol * (wy * wy + wz * wz);
 }
 
+/* Bit j-2 of pass[] for each point j >= 2 that clean's common case
+ * (below) pushes when the two before it are p[j-2] and p[j-1]: not a
+ * duplicate of p[j-1], not a spike's end, not in line.  The same tests on
+ * the same values, 64 points at a time from coordinates copied into
+ * arrays (vector lanes); points past 64 CLEAN_WORDS + 1 get no bit (the
+ * general steps then).  Returns the words written. */
+#define CLEAN_WORDS 64
+static size_t plain_points(const tds_pt *p, size_t n, double t2, uint64_t *pass)
+{
+  size_t nj = n < 2 ? 0 : n - 2;
+  if (nj > 64 * CLEAN_WORDS)
+    nj = 64 * CLEAN_WORDS;
+  size_t nw = (nj + 63) / 64;
+  for (size_t wd = 0; wd < nw; wd++) {
+    const size_t k0 = 64 * wd, nk = nj - k0 < 64 ? nj - k0 : 64;
+    double y[66], z[66];
+    for (size_t k = 0; k < nk + 2; k++)
+      y[k] = p[k0 + k].y, z[k] = p[k0 + k].z;
+    unsigned char ok[64];
+    for (size_t k = 0; k < nk; k++) { /* a = point k, b = k+1, q = k+2 */
+      double uy = y[k + 1] - y[k], uz = z[k + 1] - z[k], vy = y[k + 2] - y[k + 1],
+             vz = z[k + 2] - z[k + 1];
+      double vv = vy * vy + vz * vz, dot = uy * vy + uz * vz;
+      double cr = uy * vz - uz * vy, wy = y[k + 2] - y[k], wz = z[k + 2] - z[k];
+      ok[k] = (vv > t2) & (dot > 0) & !(cr * cr <= t2 * (wy * wy + wz * wz));
+    }
+    for (size_t k = nk; k < 64; k++)
+      ok[k] = 0;
+    uint64_t bits = 0;
+    for (size_t k = 0; k < 64; k += 8) { /* eight 0/1 bytes to eight bits */
+      uint64_t x = 0;
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+      memcpy(&x, ok + k, 8);
+#else
+      for (int b = 0; b < 8; b++)
+        x |= (uint64_t)ok[k + b] << 8 * b;
+#endif
+      bits |= (x * 0x0102040810204080u) >> 56 << k; /* byte b's bit to bit b */
+    }
+    pass[wd] = bits;
+  }
+  return nw;
+}
+
+/* The number of consecutive set bits from bit j (j < end), up to end. */
+static size_t ones_from(const uint64_t *bits, size_t j, size_t end)
+{
+  size_t k = j;
+  while (k < end) {
+    uint64_t zeros = ~bits[k / 64] >> (k % 64);
+    if (zeros) {
+      k += (size_t)__builtin_ctzll(zeros);
+      break;
+    }
+    k += 64 - k % 64;
+  }
+  return (k < end ? k : end) - j;
+}
+
 /* Merge near-duplicates and collapse zero-thickness spikes, in place.
- * Open contour: the first and last points (the intercepts) are kept. */
-static size_t clean(tds_pt *p, size_t n, double tol, int closed)
+ * Open contour: the first and last points (the intercepts) are kept.
+ * Where the last two points kept are the input's two before point i (the
+ * point before was pushed without a pop, the one before that pushed),
+ * plain_points' bits say which of the points from i on the common case
+ * would push: such a run is kept wholesale. */
+static size_t clean(tds_pt *p, size_t n, double tol, int closed, int plain)
 {
   double t2 = tol * tol;
+  uint64_t pass[CLEAN_WORDS];
+  const size_t nb = plain ? 0 : 64 * plain_points(p, n, t2, pass);
   size_t m = 0;
+  int a1 = 0, b1 = 0, b2 = 0; /* iteration i-1 pushed without a pop; i-1 pushed; i-2 pushed */
   for (size_t i = 0; i < n; i++) {
+    if (a1 && b2 && i >= 2 && i - 2 < nb && (pass[(i - 2) / 64] >> ((i - 2) % 64) & 1)) {
+      size_t r = ones_from(pass, i - 2, (n - 2 < nb ? n - 2 : nb));
+      if (m != i)
+        memmove(p + m, p + i, r * sizeof *p);
+      m += r;
+      i += r - 1;
+      b2 = 1; /* (a1 = b1 = 1 still) */
+      continue;
+    }
+    const size_t m_in = m;
+    b2 = b1;
+    a1 = b1 = 0;
     tds_pt q = p[i];
     int last = !closed && i == n - 1;
     if (m >= 2) {
@@ -1843,6 +1922,7 @@ static size_t clean(tds_pt *p, size_t n, double tol, int closed)
         double cr = uy * vz - uz * vy, wy = q.y - a.y, wz = q.z - a.z;
         if (!(cr * cr <= t2 * (wy * wy + wz * wz))) {
           p[m++] = q;
+          a1 = b1 = 1;
           continue;
         }
         /* in line, and neither a duplicate nor a spike (the general steps'
@@ -1852,6 +1932,7 @@ static size_t clean(tds_pt *p, size_t n, double tol, int closed)
         while (m >= 2 && inline_point(p[m - 2], p[m - 1], q, tol))
           m--;
         p[m++] = q;
+        b1 = 1;
         continue;
       }
     }
@@ -1873,6 +1954,8 @@ static size_t clean(tds_pt *p, size_t n, double tol, int closed)
     while (m >= 2 && inline_point(p[m - 2], p[m - 1], q, tol))
       m--;
     p[m++] = q;
+    b1 = 1;
+    a1 = m == m_in + 1;
   }
   if (closed) {
     int changed = 1;
@@ -2182,13 +2265,13 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
     }
   }
   int closed = r->closed;
-  out->n = clean(out->p, n, tol, closed);
+  out->n = clean(out->p, n, tol, closed, w->opts.plain_clean);
   if (!closed && out->n >= 4 && dist2(out->p[0], out->p[out->n - 1]) <= tol * tol) {
     /* the piece meets the surface only in a point (a bulb under a stem of
      * zero breadth): a closed contour, like a submerged one */
     closed = 1;
     flags |= TDS_SEC_SUBMERGED;
-    out->n = clean(out->p, out->n - 1, tol, 1);
+    out->n = clean(out->p, out->n - 1, tol, 1, w->opts.plain_clean);
   }
   if (out->n < 3) {
     set_dry(out, w->opts.hydro ? hyd : NULL, info, flags & TDS_SEC_WAVE);

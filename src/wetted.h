@@ -132,6 +132,9 @@ typedef struct {
   int plain_clip;   /* 1: under a wave, evaluate the surface at every loop point and
                        always walk the edges' samples (tests; default 0: the same
                        result with the shortcuts of clip_loop) */
+  int plain_clean;  /* 1: clean each contour point by point, without the vector
+                       pretest that keeps runs of plain points wholesale (tests;
+                       default 0: the same result) */
   int end_rings;    /* 1: a plane through an end ring (the first or last section of
                        the hull) takes the ring itself, moved rigidly, instead of
                        cutting the mesh (default 0: the exact cut).  A plane exactly

@@ -1537,6 +1537,71 @@ static void test_plain_clip(const char *path)
 }
 
 
+/* The cleaning's pretest (runs of plain points kept wholesale) against the
+ * cleaning point by point (plain_clean), bit for bit: points, flags,
+ * properties and the hydrodynamic contours, at random attitudes (roll to
+ * 60, pitch and yaw to 30 degrees, heave and sway; every third in a wave
+ * at a random heading) and at heel alone (planes through the rings: the
+ * duplicate points the cleaning merges). */
+static void test_plain_clean(const char *path)
+{
+  tds_hull *h = load(path);
+  if (!h)
+    return;
+  /* w[0], w[1]: with and without the pretest; w[2], w[3] the same taking
+   * the general walk (walk_only), whose loops at heel alone hold every
+   * ring vertex twice */
+  tds_wetted_ws *w[4];
+  int ok = 1;
+  for (int q = 0; q < 4; q++) {
+    w[q] = tds_wetted_ws_new(h);
+    ok &= w[q] != NULL;
+  }
+  if (ok) {
+    for (int q = 1; q < 4; q++) {
+      tds_wetted_opts o;
+      tds_wetted_opts_default(&o);
+      o.plain_clean = q & 1;
+      o.walk_only = q >= 2;
+      tds_wetted_set_opts(w[q], &o);
+    }
+    const double L = tds_hull_lpp(h), T = tds_hull_loading(h)->draught;
+    int same = 1, wet = 0;
+    unsigned seed = 2026;
+    tds_error e;
+    for (int a = 0; a < 400; a++) {
+      double xi[6];
+      check_random_attitude(&seed, T, xi);
+      if (a % 10 == 0)
+        xi[1] = xi[4] = xi[5] = 0; /* heel and heave alone */
+      tds_wave wv;
+      tds_wave_init(&wv, L / 50, sqrt(9.81 * 2 * TDS_PI / L), (a % 8) * 45 * TDS_DEG, 0.3, 9.81, &e);
+      const tds_wave *wp = a % 3 == 0 ? &wv : NULL;
+      for (int q = 0; q < 4; q += 2) {
+        const tds_section *s1, *s2, *h1, *h2;
+        const tds_wetted_info *i1, *i2;
+        tds_wetted_sections(w[q], xi, wp, 0.37 * a, &s1, &h1, &i1, &e);
+        tds_wetted_sections(w[q + 1], xi, wp, 0.37 * a, &s2, &h2, &i2, &e);
+        const size_t ns = tds_wetted_nsections(w[q]);
+        for (size_t i = 0; i < ns; i++) {
+          wet += s1[i].n > 0;
+          same &= i1[i].pieces == i2[i].pieces &&
+                  memcmp(&i1[i].props, &i2[i].props, sizeof i1[i].props) == 0;
+        }
+        same &= same_sections(s1, s2, ns) && same_sections(h1, h2, ns);
+      }
+    }
+    char id[64];
+    snprintf(id, sizeof id, "wetted-plainclean-%s", hull_tag(path));
+    check_true(id, same && wet > 8000,
+               "%s, 400 attitudes (a third in waves), shortcuts and general walk: the cleaning's "
+               "pretest = the cleaning point by point, bit for bit (%d wet sections)", path, wet);
+  }
+  for (int q = 0; q < 4; q++)
+    tds_wetted_ws_free(w[q]);
+  tds_hull_free(h);
+}
+
 /* The AVX2 variant of the wetted sections (cpu.h) against the baseline:
  * 3 hulls x 200 attitudes (heave, roll to 60, pitch and yaw to 30 degrees;
  * every fourth in a wave at 135 degrees) on twin workspaces, both section
@@ -1632,6 +1697,9 @@ int main(void)
   test_plain_clip("hulls/box.hull");
   test_plain_clip("hulls/wigley.hull");
   test_plain_clip("hulls/series60.hull");
+  test_plain_clean("hulls/box.hull");
+  test_plain_clean("hulls/wigley.hull");
+  test_plain_clean("hulls/series60.hull");
   test_isa();
   return check_summary();
 }
