@@ -60,6 +60,11 @@ struct tds_wetted_ws {
   int bands;            /* 1 if the layout was verified */
   int flipped;          /* triangles stored (a,c,b) rather than (a,b,c) */
   unsigned char *diag;  /* per quad k: diagonal type (see create) */
+  uint64_t *rune, *runh; /* loop_points' run bits (ng bits each; run_bits) */
+  unsigned char *runb;   /* their bytes first (ng rounded up to 64) */
+  unsigned char *tpat;  /* band r's loop segment types in ring order: 2 (r ng) + 2k the
+                         * segment into column k's crossing (quad column k-1's, ng-1's
+                         * for k = 0), + 2k + 1 into quad column k's diagonal cut */
   size_t nring, ng;
   double *rbox;         /* 6 per ring */
   double *rlo, *rhi;    /* per attitude: N'.x' range of each ring */
@@ -448,6 +453,21 @@ int tds_wetted_ws_create(const tds_wetted_geom *g, tds_wetted_ws **out, tds_erro
     }
     for (size_t v = 0; v < nr * ngv; v++)
       w->rx[v] = m->xyz[3 * v], w->ry[v] = m->xyz[3 * v + 1], w->rz[v] = m->xyz[3 * v + 2];
+    w->tpat = malloc(2 * (nr - 1) * ngv);
+    const size_t nwd = (ngv + 63) / 64;
+    w->rune = malloc(2 * nwd * sizeof *w->rune);
+    w->runh = w->rune ? w->rune + nwd : NULL;
+    w->runb = malloc(2 * 64 * nwd);
+    if (!w->tpat || !w->rune || !w->runb) {
+      rc = tds_error_set(err, TDS_ENOMEM, "wetted: out of memory");
+      goto fail;
+    }
+    for (size_t r = 0; r + 1 < nr; r++)
+      for (size_t k = 0; k < ngv; k++) {
+        const unsigned char *ty = &w->ttype[2 * (r * ngv)];
+        w->tpat[2 * (r * ngv + k)] = ty[2 * (k == 0 ? ngv - 1 : k - 1)];
+        w->tpat[2 * (r * ngv + k) + 1] = ty[2 * k];
+      }
     /* Port-starboard mirror symmetry of the rings and the quads' diagonals,
      * exactly (the hull room builds the port half as the starboard one's
      * image) */
@@ -545,6 +565,9 @@ void tds_wetted_ws_free(tds_wetted_ws *w)
   free(w->cand);
   free(w->rbox);
   free(w->diag);
+  free(w->tpat);
+  free(w->rune);
+  free(w->runb);
   free(w->rlo);
   free(w->rhi);
   free(w->pmin);
@@ -1071,6 +1094,40 @@ static size_t column_edges(const unsigned char *restrict sd, const unsigned char
   return n;
 }
 
+/* The number of consecutive set bits from bit j (j < end), up to end. */
+static size_t ones_from(const uint64_t *bits, size_t j, size_t end)
+{
+  size_t k = j;
+  while (k < end) {
+    uint64_t zeros = ~bits[k / 64] >> (k % 64);
+    if (zeros) {
+      k += (size_t)__builtin_ctzll(zeros);
+      break;
+    }
+    k += 64 - k % 64;
+  }
+  return (k < end ? k : end) - j;
+}
+
+/* Bytes b[0 .. 64 nw) of 0 or 1 to bits: bit k of word k / 64 = b[k]. */
+static void pack_bits(const unsigned char *b, size_t nw, uint64_t *out)
+{
+  for (size_t wd = 0; wd < nw; wd++) {
+    uint64_t bits = 0;
+    for (size_t k = 0; k < 64; k += 8) { /* eight 0/1 bytes to eight bits */
+      uint64_t x = 0;
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+      memcpy(&x, b + 64 * wd + k, 8);
+#else
+      for (int q = 0; q < 8; q++)
+        x |= (uint64_t)b[64 * wd + k + (size_t)q] << 8 * q;
+#endif
+      bits |= (x * 0x0102040810204080u) >> 56 << k; /* byte q's bit to bit q */
+    }
+    out[wd] = bits;
+  }
+}
+
 /* The cut points of the loop in ring order — column k's crossing, then
  * quad column k's cuts (column_edges), for columns 0 .. kn-1 and round to
  * column 0 again when wrap — into R, the segment types into T; returns
@@ -1083,21 +1140,30 @@ static size_t loop_points(tds_wetted_ws *w, double c, const int *restrict ec, si
 {
   const size_t ng = w->ng;
   const unsigned char *restrict diag = w->diag, *restrict ty = &w->ttype[2 * (ra * ng)];
+  /* The run from column k: quad columns k .. k+len-1 such that columns k
+   * .. k+len cross in one band and the quad columns have one diagonal
+   * type, below lim.  From bits: E[j], column j crosses in column j-1's
+   * band; H[j], that and quad columns j-1 and j-2 of one type.  Then len
+   * = 0 unless E[k+1], else 1 + the run of H from k+2. */
+  const size_t lim = kn < ng ? kn : ng, nwd = (ng + 63) / 64;
+  unsigned char *restrict eb8 = w->runb, *restrict hb8 = w->runb + 64 * nwd;
+  memset(w->runb, 0, 2 * 64 * nwd);
+  for (size_t j = 1; j < lim; j++)
+    eb8[j] = ec[j] == ec[j - 1];
+  for (size_t j = 2; j < lim; j++)
+    hb8[j] = eb8[j] & (diag[j - 1] == diag[j - 2]);
+  pack_bits(eb8, nwd, w->rune);
+  pack_bits(hb8, nwd, w->runh);
   size_t n = 0, k = 0;
   while (k < kn) {
     size_t len = 0, e = (size_t)ec[k];
-    while (k + len + 1 < kn && k + len + 1 < ng && (size_t)ec[k + len + 1] == e &&
-           diag[k + len] == diag[k])
-      len++;
+    if (k + 1 < lim && (w->rune[(k + 1) / 64] >> ((k + 1) % 64) & 1))
+      len = 1 + (k + 2 < lim ? ones_from(w->runh, k + 2, lim) : 0);
     if (len > 0) { /* quad columns k .. k+len-1 in band e */
       const int dg = diag[k];
       cut_run(w, c, e * ng + k, e * ng + k + (dg ? 1 : 0), (e + 1) * ng + k + (dg ? 0 : 1), len,
               R + n);
-      for (size_t i = 0; i < len; i++) {
-        const size_t q = k + i;
-        T[n + 2 * i] = ty[2 * (q == 0 ? ng - 1 : q - 1)];
-        T[n + 2 * i + 1] = ty[2 * q];
-      }
+      memcpy(T + n, &w->tpat[2 * (ra * ng + k)], 2 * len); /* (ty's, in ring order) */
       n += 2 * len;
       k += len;
       continue;
@@ -1851,35 +1917,9 @@ static size_t plain_points(const tds_pt *p, size_t n, double t2, uint64_t *pass)
     }
     for (size_t k = nk; k < 64; k++)
       ok[k] = 0;
-    uint64_t bits = 0;
-    for (size_t k = 0; k < 64; k += 8) { /* eight 0/1 bytes to eight bits */
-      uint64_t x = 0;
-#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
-      memcpy(&x, ok + k, 8);
-#else
-      for (int b = 0; b < 8; b++)
-        x |= (uint64_t)ok[k + b] << 8 * b;
-#endif
-      bits |= (x * 0x0102040810204080u) >> 56 << k; /* byte b's bit to bit b */
-    }
-    pass[wd] = bits;
+    pack_bits(ok, 1, &pass[wd]);
   }
   return nw;
-}
-
-/* The number of consecutive set bits from bit j (j < end), up to end. */
-static size_t ones_from(const uint64_t *bits, size_t j, size_t end)
-{
-  size_t k = j;
-  while (k < end) {
-    uint64_t zeros = ~bits[k / 64] >> (k % 64);
-    if (zeros) {
-      k += (size_t)__builtin_ctzll(zeros);
-      break;
-    }
-    k += 64 - k % 64;
-  }
-  return (k < end ? k : end) - j;
 }
 
 /* Merge near-duplicates and collapse zero-thickness spikes, in place.
