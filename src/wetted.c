@@ -85,6 +85,9 @@ struct tds_wetted_ws {
   /* scratch */
   tds_pt *lp; /* loop points */
   double *lf; /* their height above the surface, f = z - z_s(y) */
+  unsigned char *lwb; /* clip_loop: 1 for a wet point (64 padded), */
+  uint64_t *lww;      /* and as bits */
+  size_t lwcap;       /* (words) */
   unsigned char *lt; /* type of the segment ending at each loop point */
   size_t ln, lcap;
   int *ea, *eb;      /* single_loop: the cut edges, + end first, in ring order */
@@ -579,6 +582,8 @@ void tds_wetted_ws_free(tds_wetted_ws *w)
   free(w->rz);
   free(w->lp);
   free(w->lf);
+  free(w->lwb);
+  free(w->lww);
   free(w->lt);
   free(w->ea);
   free(w->eb);
@@ -1094,19 +1099,19 @@ static size_t column_edges(const unsigned char *restrict sd, const unsigned char
   return n;
 }
 
-/* The number of consecutive set bits from bit j (j < end), up to end. */
-static size_t ones_from(const uint64_t *bits, size_t j, size_t end)
+/* The first k in [j, end) whose bit is want (0 or 1), or end. */
+static size_t find_bit(const uint64_t *bits, size_t j, size_t end, int want)
 {
   size_t k = j;
   while (k < end) {
-    uint64_t zeros = ~bits[k / 64] >> (k % 64);
-    if (zeros) {
-      k += (size_t)__builtin_ctzll(zeros);
+    uint64_t wd = (want ? bits[k / 64] : ~bits[k / 64]) >> (k % 64);
+    if (wd) {
+      k += (size_t)__builtin_ctzll(wd);
       break;
     }
     k += 64 - k % 64;
   }
-  return (k < end ? k : end) - j;
+  return k < end ? k : end;
 }
 
 /* Bytes b[0 .. 64 nw) of 0 or 1 to bits: bit k of word k / 64 = b[k]. */
@@ -1158,7 +1163,7 @@ static size_t loop_points(tds_wetted_ws *w, double c, const int *restrict ec, si
   while (k < kn) {
     size_t len = 0, e = (size_t)ec[k];
     if (k + 1 < lim && (w->rune[(k + 1) / 64] >> ((k + 1) % 64) & 1))
-      len = 1 + (k + 2 < lim ? ones_from(w->runh, k + 2, lim) : 0);
+      len = 1 + (k + 2 < lim ? find_bit(w->runh, k + 2, lim, 0) - (k + 2) : 0);
     if (len > 0) { /* quad columns k .. k+len-1 in band e */
       const int dg = diag[k];
       cut_run(w, c, e * ng + k, e * ng + k + (dg ? 1 : 0), (e + 1) * ng + k + (dg ? 0 : 1), len,
@@ -1531,49 +1536,97 @@ static int closed_piece(tds_wetted_ws *w, const tds_pt *p, const unsigned char *
   return TDS_OK;
 }
 
+/* The loop's wet flags (f > 0, or z > 0 when f is NULL) as bits in
+ * w->lww; returns the count of wet points, -1 out of memory. */
+static long wet_bits(tds_wetted_ws *w, const tds_pt *p, const double *f, size_t m)
+{
+  const size_t nw = (m + 63) / 64;
+  if (nw > w->lwcap) {
+    int ok = 1;
+    size_t c1 = w->lwcap, c2 = w->lwcap;
+    GROW(w->lww, c1, nw, ok);
+    GROW(w->lwb, c2, 64 * nw, ok);
+    if (!ok)
+      return -1;
+    w->lwcap = nw;
+  }
+  unsigned char *restrict b = w->lwb;
+  long n = 0;
+  if (f)
+    for (size_t j = 0; j < m; j++)
+      n += b[j] = f[j] > 0;
+  else
+    for (size_t j = 0; j < m; j++)
+      n += b[j] = p[j].z > 0;
+  memset(b + m, 0, 64 * nw - m);
+  pack_bits(b, nw, w->lww);
+  return n;
+}
+
+/* The first offset in [from, m) from s0 (point s0 + offset mod m) whose
+ * wet bit is want, or m. */
+static size_t next_offset(const uint64_t *bits, size_t m, size_t s0, size_t from, int want)
+{
+  if (from < m - s0) { /* points s0 + from .. m-1 */
+    size_t k = find_bit(bits, s0 + from, m, want);
+    if (k < m)
+      return k - s0;
+    from = m - s0;
+  }
+  if (from >= m)
+    return m;
+  return find_bit(bits, from - (m - s0), s0, want) + (m - s0); /* points 0 .. s0-1 */
+}
+
 /* The arcs of loop p[0 .. m-1] from dry point s0 round to it, when the
  * surface is crossed only at the loop's points' sides (calm water: f = z
  * is linear along an edge; a wave with one sample per edge): each arc is
  * the intercept on the edge into the water, the wet run and the intercept
  * on the edge out, its segment types those of the edges into its points
  * and out of its last (ty[b] of every edge a -> b with a wet end).  Wet
- * means f > 0 (f = z when f is NULL); the intercepts from fval at both
- * ends, as the wave's sample walk takes them. */
-static int clip_runs(tds_wetted_ws *w, const tds_pt *p, const unsigned char *ty, const double *f,
-                     size_t m, size_t s0, const surface *s)
+ * as wet_bits found it (f > 0, or z > 0 in calm water); the intercepts
+ * from fval at both ends, as the wave's sample walk takes them. */
+static int clip_runs(tds_wetted_ws *w, const tds_pt *p, const unsigned char *ty, size_t m,
+                     size_t s0, const surface *s)
 {
   int ok = 1;
   GROW(w->ap, w->acap, w->an + 2 * m, ok);
   GROW(w->arcs, w->arccap, w->narc + m / 2 + 1, ok);
   if (!ok)
     return TDS_ENOMEM;
-#define WET(j) (f ? f[j] > 0 : p[j].z > 0)
-  size_t i = 0; /* edges s0+i -> s0+i+1 (mod m) done */
-  size_t a = s0, b = s0 + 1 == m ? 0 : s0 + 1;
-#define NEXT() (a = b, b = b + 1 == m ? 0 : b + 1, i++)
-  while (i < m) {
-    while (i < m && !WET(b)) /* dry -> dry */
-      NEXT();
-    if (i == m)
+  /* offsets o from s0 (point s0 + o mod m): the wet runs [o, e) between
+   * dry points o - 1 and e, found from the wet bits (wet_bits) */
+  const uint64_t *wet = w->lww;
+#define AT(o) ((o) < m - s0 ? s0 + (o) : s0 + (o) - m)
+  size_t o = 1;
+  for (;;) {
+    o = next_offset(wet, m, s0, o, 1);
+    if (o >= m)
       break;
+    const size_t e = next_offset(wet, m, s0, o, 0); /* <= m: offset m is s0, dry */
     arc_rec *r = &w->arcs[w->narc++];
-    r->start = w->an, r->n = 0, r->area = 0, r->closed = 0;
-    tds_pt *o = w->ap + w->an;
-    *o++ = intercept(s, p[a], p[b], fval(s, p[a]), fval(s, p[b]));
-    unsigned seg = 0;
-    do { /* into the water, then wet -> wet */
-      seg |= ty[b];
-      *o++ = p[b];
-      NEXT();
-    } while (WET(b));
-    *o++ = intercept(s, p[a], p[b], fval(s, p[a]), fval(s, p[b])); /* out (b is dry) */
-    r->seg = seg | ty[b];
-    NEXT();
-    w->an = (size_t)(o - w->ap);
+    r->start = w->an, r->area = 0, r->closed = 0;
+    tds_pt *out = w->ap + w->an;
+    size_t a = AT(o - 1), b = AT(o);
+    *out++ = intercept(s, p[a], p[b], fval(s, p[a]), fval(s, p[b])); /* into the water */
+    size_t n = e - o;
+    size_t first = m - b < n ? m - b : n; /* points before the wrap */
+    memcpy(out, p + b, first * sizeof *p);
+    memcpy(out + first, p, (n - first) * sizeof *p);
+    out += n;
+    unsigned char sg = 0;
+    for (size_t q = b; q < b + first; q++)
+      sg |= ty[q];
+    for (size_t q = 0; q < n - first; q++)
+      sg |= ty[q];
+    a = AT(e - 1), b = AT(e);
+    *out++ = intercept(s, p[a], p[b], fval(s, p[a]), fval(s, p[b])); /* out (b is dry) */
+    r->seg = (unsigned)sg | ty[b];
+    w->an = (size_t)(out - w->ap);
     r->n = w->an - r->start;
+    o = e + 1;
   }
-#undef NEXT
-#undef WET
+#undef AT
   return TDS_OK;
 }
 
@@ -1624,12 +1677,12 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
   if (!s->wave) {
     /* calm water: f = z (fval's z - 0) is linear along an edge, one
      * crossing at most: the runs from the first dry point */
-    size_t s0 = 0;
-    while (s0 < m && p[s0].z > 0)
-      s0++;
-    if (s0 == m) /* submerged: the whole loop is one closed piece */
+    long nwet = wet_bits(w, p, NULL, m);
+    if (nwet < 0)
+      return TDS_ENOMEM;
+    if ((size_t)nwet == m) /* submerged: the whole loop is one closed piece */
       return closed_piece(w, p, ty, m);
-    return clip_runs(w, p, ty, NULL, m, s0, s);
+    return clip_runs(w, p, ty, m, find_bit(w->lww, 0, m, 0), s);
   }
   /* Under the wave the surface at these points lies in [zlo, zhi]
    * (surface_band): a point deeper than zhi is wet and one higher than zlo
@@ -1656,7 +1709,7 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
       one &= fabs(s->ky * (p[j + 1].y - p[j].y)) * 2.0 < 1; /* (edge_samples' test) */
     one &= fabs(s->ky * (p[0].y - p[m - 1].y)) * 2.0 < 1;
     if (one)
-      return clip_runs(w, p, ty, f, m, s0, s);
+      return wet_bits(w, p, f, m) < 0 ? TDS_ENOMEM : clip_runs(w, p, ty, m, s0, s);
   }
   int in = 0; /* inside an open arc */
   /* Wave: each edge is sampled so that no crest or trough between two
@@ -1937,7 +1990,7 @@ static size_t clean(tds_pt *p, size_t n, double tol, int closed, int plain)
   int a1 = 0, b1 = 0, b2 = 0; /* iteration i-1 pushed without a pop; i-1 pushed; i-2 pushed */
   for (size_t i = 0; i < n; i++) {
     if (a1 && b2 && i >= 2 && i - 2 < nb && (pass[(i - 2) / 64] >> ((i - 2) % 64) & 1)) {
-      size_t r = ones_from(pass, i - 2, (n - 2 < nb ? n - 2 : nb));
+      size_t r = find_bit(pass, i - 2, n - 2 < nb ? n - 2 : nb, 0) - (i - 2);
       if (m != i)
         memmove(p + m, p + i, r * sizeof *p);
       m += r;
