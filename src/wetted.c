@@ -1949,28 +1949,59 @@ static int inline_point(tds_pt a, tds_pt b, tds_pt q, double tol)
  * arrays (vector lanes); points past 64 CLEAN_WORDS + 1 get no bit (the
  * general steps then).  Returns the words written. */
 #define CLEAN_WORDS 64
+/* Vector lanes for the bit tests: four in the AVX2 build, two in the
+ * baseline (each lane the scalar operations: the same bits); the lanes'
+ * signs as bits by movmskpd where there is one. */
+#if defined(__AVX__)
+#define VN 4
+typedef double vnd __attribute__((vector_size(32)));
+typedef long long vnl __attribute__((vector_size(32)));
+static inline unsigned vn_mask(vnl m) { return (unsigned)__builtin_ia32_movmskpd256((vnd)m); }
+#else
+#define VN 2
+typedef v2d vnd;
+typedef v2l vnl;
+#if defined(__SSE2__)
+static inline unsigned vn_mask(vnl m) { return (unsigned)__builtin_ia32_movmskpd((vnd)m); }
+#else
+static inline unsigned vn_mask(vnl m) { return (unsigned)((m[0] & 1) | (m[1] & 2)); }
+#endif
+#endif
+static inline vnd vn_load(const double *p)
+{
+  vnd v;
+  memcpy(&v, p, sizeof v);
+  return v;
+}
+
 static size_t plain_points(const tds_pt *p, size_t n, double t2, uint64_t *pass)
 {
   size_t nj = n < 2 ? 0 : n - 2;
   if (nj > 64 * CLEAN_WORDS)
     nj = 64 * CLEAN_WORDS;
   size_t nw = (nj + 63) / 64;
+  vnd T2, zero;
+  for (int q = 0; q < VN; q++)
+    T2[q] = t2, zero[q] = 0;
   for (size_t wd = 0; wd < nw; wd++) {
     const size_t k0 = 64 * wd, nk = nj - k0 < 64 ? nj - k0 : 64;
-    double y[66], z[66];
-    for (size_t k = 0; k < nk + 2; k++)
+    double y[66 + VN], z[66 + VN];
+    size_t k = 0;
+    for (; k < nk + 2; k++)
       y[k] = p[k0 + k].y, z[k] = p[k0 + k].z;
-    unsigned char ok[64];
-    for (size_t k = 0; k < nk; k++) { /* a = point k, b = k+1, q = k+2 */
-      double uy = y[k + 1] - y[k], uz = z[k + 1] - z[k], vy = y[k + 2] - y[k + 1],
-             vz = z[k + 2] - z[k + 1];
-      double vv = vy * vy + vz * vz, dot = uy * vy + uz * vz;
-      double cr = uy * vz - uz * vy, wy = y[k + 2] - y[k], wz = z[k + 2] - z[k];
-      ok[k] = (vv > t2) & (dot > 0) & !(cr * cr <= t2 * (wy * wy + wz * wz));
+    for (; k < 66 + VN; k++) /* (lanes past the points: bits masked off below) */
+      y[k] = z[k] = 0;
+    uint64_t bits = 0;
+    for (k = 0; k < nk; k += VN) { /* a = point k, b = k+1, q = k+2 */
+      const vnd ay = vn_load(y + k), az = vn_load(z + k), by = vn_load(y + k + 1),
+                bz = vn_load(z + k + 1), qy = vn_load(y + k + 2), qz = vn_load(z + k + 2);
+      vnd uy = by - ay, uz = bz - az, vy = qy - by, vz = qz - bz;
+      vnd vv = vy * vy + vz * vz, dot = uy * vy + uz * vz;
+      vnd cr = uy * vz - uz * vy, wy = qy - ay, wz = qz - az;
+      vnl ok = (vv > T2) & (dot > zero) & ~(cr * cr <= T2 * (wy * wy + wz * wz));
+      bits |= (uint64_t)vn_mask(ok) << k;
     }
-    for (size_t k = nk; k < 64; k++)
-      ok[k] = 0;
-    pack_bits(ok, 1, &pass[wd]);
+    pass[wd] = nk < 64 ? bits & (((uint64_t)1 << nk) - 1) : bits;
   }
   return nw;
 }
