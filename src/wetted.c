@@ -69,7 +69,7 @@ struct tds_wetted_ws {
   double *rbox;         /* 6 per ring */
   double *rlo, *rhi;    /* per attitude: N'.x' range of each ring */
   double *pmin, *smax;  /* prefix min of rlo, suffix max of rhi */
-  unsigned *rstamp;     /* D of ring r valid when rstamp[r] == astamp */
+  unsigned dstamp;      /* the rings' D valid when dstamp == astamp */
   double *rx, *ry, *rz; /* the ring vertices' coordinates, one array each (ensure_ring_D) */
   unsigned *rplus;      /* classify: ring r's vertices on the + side */
   double dcap[2];       /* N'.x' of the fore and aft cap centroids */
@@ -430,9 +430,8 @@ int tds_wetted_ws_create(const tds_wetted_geom *g, tds_wetted_ws **out, tds_erro
     w->rhi = malloc(nr * sizeof *w->rhi);
     w->pmin = malloc(nr * sizeof *w->pmin);
     w->smax = malloc(nr * sizeof *w->smax);
-    w->rstamp = calloc(nr, sizeof *w->rstamp);
     w->rplus = calloc(nr, sizeof *w->rplus);
-    if (!w->rbox || !w->rlo || !w->rhi || !w->pmin || !w->smax || !w->rstamp || !w->rplus) {
+    if (!w->rbox || !w->rlo || !w->rhi || !w->pmin || !w->smax || !w->rplus) {
       rc = tds_error_set(err, TDS_ENOMEM, "wetted: out of memory");
       goto fail;
     }
@@ -575,7 +574,6 @@ void tds_wetted_ws_free(tds_wetted_ws *w)
   free(w->rhi);
   free(w->pmin);
   free(w->smax);
-  free(w->rstamp);
   free(w->rplus);
   free(w->rx);
   free(w->ry);
@@ -673,16 +671,20 @@ static void surface_moments(const surface *s, double ya, double yb, double *a, d
 
 /* ------------------------------------------------------------- the cut */
 
-/* N'.x' of ring r's vertices, once per attitude (ring layout). */
-static void ensure_ring_D(tds_wetted_ws *w, size_t r)
+/* N'.x' of the rings' vertices, once per attitude (ring layout): all of
+ * them in one vector pass when the first is asked for (the planes of a
+ * general attitude reach nearly every ring; one pass is cheaper than
+ * ring by ring). */
+static void ensure_ring_D(tds_wetted_ws *w)
 {
-  if (w->rstamp[r] == w->astamp)
+  if (w->dstamp == w->astamp)
     return;
-  w->rstamp[r] = w->astamp;
+  w->dstamp = w->astamp;
   const double n0 = w->N[0], n1 = w->N[1], n2 = w->N[2];
   const double *restrict X = w->rx, *restrict Y = w->ry, *restrict Z = w->rz;
   double *restrict D = w->D;
-  for (size_t v = r * w->ng; v < (r + 1) * w->ng; v++) /* (the same sums, in vector lanes) */
+  const size_t nv = w->nring * w->ng;
+  for (size_t v = 0; v < nv; v++)
     D[v] = n0 * X[v] + n1 * Y[v] + n2 * Z[v];
 }
 
@@ -692,8 +694,7 @@ static void ensure_ring_D(tds_wetted_ws *w, size_t r)
 static void ensure_D(tds_wetted_ws *w, size_t g)
 {
   if (w->bands && g >= 1 && g < w->nring) {
-    ensure_ring_D(w, g - 1);
-    ensure_ring_D(w, g);
+    ensure_ring_D(w);
     return;
   }
   if (w->gstamp[g] == w->astamp)
@@ -752,8 +753,7 @@ static void new_attitude(tds_wetted_ws *w, const double xi[6])
   w->sym_att = rr[1] == 0 && rr[3] == 0 && rr[5] == 0 && rr[7] == 0 && w->f.t[1] == 0;
   if (++w->astamp == 0) {
     memset(w->gstamp, 0, w->ngroup * sizeof *w->gstamp);
-    if (w->rstamp)
-      memset(w->rstamp, 0, w->nring * sizeof *w->rstamp);
+    w->dstamp = 0;
     w->astamp = 1;
   }
   for (size_t g = 0; g < w->ngroup; g++)
@@ -1055,10 +1055,10 @@ static const int *column_bands(tds_wetted_ws *w, size_t ra, size_t rb, size_t kn
   for (size_t r = ra; r <= rb; r++)
     for (size_t k = 0; k < kn; k++)
       ec[k] += sd[r * ng + k];
+  int bad = 0; /* (one vector pass, no early exit) */
   for (size_t k = 0; k < kn; k++)
-    if (ec[k] < (int)ra || ec[k] >= (int)rb)
-      return NULL;
-  return ec;
+    bad |= (ec[k] < (int)ra) | (ec[k] >= (int)rb);
+  return bad ? NULL : ec;
 }
 
 /* Column k's crossing (band e: ring e is its last + ring) and quad column
