@@ -93,6 +93,8 @@ struct tds_wetted_ws {
   int *ea, *eb;      /* single_loop: the cut edges, + end first, in ring order */
   unsigned char *et; /* and the type of the segment into each */
   tds_pt *rp;        /* and its points in ring order */
+  double *cy, *cz;   /* clean: the contour's coordinates, one array each */
+  size_t ccap;
   int *ecol;         /* and the band where each column crosses */
   size_t ecolcap;
   size_t ecap;
@@ -580,6 +582,8 @@ void tds_wetted_ws_free(tds_wetted_ws *w)
   free(w->rz);
   free(w->lp);
   free(w->lf);
+  free(w->cy);
+  free(w->cz);
   free(w->lwb);
   free(w->lww);
   free(w->lt);
@@ -1974,27 +1978,29 @@ static inline vnd vn_load(const double *p)
   return v;
 }
 
-static size_t plain_points(const tds_pt *p, size_t n, double t2, uint64_t *pass)
+static size_t plain_points(const tds_pt *p, size_t n, double t2, double *restrict y,
+                           double *restrict z, uint64_t *pass)
 {
   size_t nj = n < 2 ? 0 : n - 2;
   if (nj > 64 * CLEAN_WORDS)
     nj = 64 * CLEAN_WORDS;
-  size_t nw = (nj + 63) / 64;
+  const size_t nw = (nj + 63) / 64;
+  /* the coordinates first, all of them: loads long after the stores (the
+   * vector loads of fresh scalar stores would wait for them) */
+  for (size_t k = 0; k < nj + 2; k++)
+    y[k] = p[k].y, z[k] = p[k].z;
+  for (size_t k = 0; k < VN; k++) /* (lanes past the points: bits masked off below) */
+    y[nj + 2 + k] = z[nj + 2 + k] = 0;
   vnd T2, zero;
   for (int q = 0; q < VN; q++)
     T2[q] = t2, zero[q] = 0;
   for (size_t wd = 0; wd < nw; wd++) {
     const size_t k0 = 64 * wd, nk = nj - k0 < 64 ? nj - k0 : 64;
-    double y[66 + VN], z[66 + VN];
-    size_t k = 0;
-    for (; k < nk + 2; k++)
-      y[k] = p[k0 + k].y, z[k] = p[k0 + k].z;
-    for (; k < 66 + VN; k++) /* (lanes past the points: bits masked off below) */
-      y[k] = z[k] = 0;
     uint64_t bits = 0;
-    for (k = 0; k < nk; k += VN) { /* a = point k, b = k+1, q = k+2 */
-      const vnd ay = vn_load(y + k), az = vn_load(z + k), by = vn_load(y + k + 1),
-                bz = vn_load(z + k + 1), qy = vn_load(y + k + 2), qz = vn_load(z + k + 2);
+    for (size_t k = 0; k < nk; k += VN) { /* a = point k0+k, b = +1, q = +2 */
+      const double *yk = y + k0 + k, *zk = z + k0 + k;
+      const vnd ay = vn_load(yk), az = vn_load(zk), by = vn_load(yk + 1), bz = vn_load(zk + 1),
+                qy = vn_load(yk + 2), qz = vn_load(zk + 2);
       vnd uy = by - ay, uz = bz - az, vy = qy - by, vz = qz - bz;
       vnd vv = vy * vy + vz * vz, dot = uy * vy + uz * vz;
       vnd cr = uy * vz - uz * vy, wy = qy - ay, wz = qz - az;
@@ -2012,11 +2018,22 @@ static size_t plain_points(const tds_pt *p, size_t n, double t2, uint64_t *pass)
  * point before was pushed without a pop, the one before that pushed),
  * plain_points' bits say which of the points from i on the common case
  * would push: such a run is kept wholesale. */
-static size_t clean(tds_pt *p, size_t n, double tol, int closed, int plain)
+static size_t clean(tds_wetted_ws *w, tds_pt *p, size_t n, double tol, int closed)
 {
   double t2 = tol * tol;
   uint64_t pass[CLEAN_WORDS];
-  const size_t nb = plain ? 0 : 64 * plain_points(p, n, t2, pass);
+  size_t nb = 0;
+  if (!w->opts.plain_clean) {
+    int ok = 1;
+    size_t c1 = w->ccap, c2 = w->ccap;
+    if (n + VN > w->ccap) {
+      GROW(w->cy, c1, n + VN, ok);
+      GROW(w->cz, c2, n + VN, ok);
+      w->ccap = ok ? n + VN : 0;
+    }
+    if (ok) /* (else point by point: the same result) */
+      nb = 64 * plain_points(p, n, t2, w->cy, w->cz, pass);
+  }
   size_t m = 0;
   int a1 = 0, b1 = 0, b2 = 0; /* iteration i-1 pushed without a pop; i-1 pushed; i-2 pushed */
   for (size_t i = 0; i < n; i++) {
@@ -2389,13 +2406,13 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
     }
   }
   int closed = r->closed;
-  out->n = clean(out->p, n, tol, closed, w->opts.plain_clean);
+  out->n = clean(w, out->p, n, tol, closed);
   if (!closed && out->n >= 4 && dist2(out->p[0], out->p[out->n - 1]) <= tol * tol) {
     /* the piece meets the surface only in a point (a bulb under a stem of
      * zero breadth): a closed contour, like a submerged one */
     closed = 1;
     flags |= TDS_SEC_SUBMERGED;
-    out->n = clean(out->p, out->n - 1, tol, 1, w->opts.plain_clean);
+    out->n = clean(w, out->p, out->n - 1, tol, 1);
   }
   if (out->n < 3) {
     set_dry(out, w->opts.hydro ? hyd : NULL, info, flags & TDS_SEC_WAVE);
