@@ -2423,7 +2423,7 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
   /* properties */
   tds_section_props *pr = &info->props;
   double open[3] = {0, 0, 0}; /* (the polygon sums without the closing chord) */
-  measure(out->p, out->n, out->x, pr, open); /* = tds_section_measure (chord closure) */
+  measure(out->p, out->n, out->x, pr, open); /* tds_section_measure's (chord closure) */
   if (closed) {
     pr->beam = 0;
     pr->y_port = pr->y_stbd = out->p[0].y;

@@ -63,7 +63,8 @@
  *   TDS_SEC_WAVE       clipped at the incident wave surface.
  *
  * Properties (tds_wetted_info.props).  In calm water they are those of
- * tds_section_measure on the contour.  At the wave surface the area and
+ * tds_section_measure on the contour (its definitions; area, centroid and
+ * girth summed in four lanes, within a few ulp).  At the wave surface the area and
  * centroid are those of the region bounded by the contour and the WAVE
  * surface between the intercepts (exact quadrature of the cosine), beam is
  * the chord between the intercepts and draught the deepest point below the
