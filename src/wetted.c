@@ -619,11 +619,6 @@ static double surf_z(const surface *s, double y)
   return s->wave ? -s->eta0 * cos(s->phi0 + s->ky * y) : 0.0;
 }
 
-static double surf_dz(const surface *s, double y)
-{
-  return s->wave ? s->eta0 * s->ky * sin(s->phi0 + s->ky * y) : 0.0;
-}
-
 static void surface_at(surface *s, const tds_wave *wave, double x1, double t)
 {
   if (!wave || wave->amplitude == 0) {
@@ -640,37 +635,51 @@ static void surface_at(surface *s, const tds_wave *wave, double x1, double t)
                                                   * following seas (sin π = 1.2e-16) */
 }
 
-/* Line integrals along z = z_s(y) from y = ya to yb of the forms whose
- * curls are 1, y, z (the same forms as the shoelace sums): area
- * ½(y dz - z dy), My (y² dz - y z dy)/3, Mz (y z dz - z² dy)/3. */
+/* (sin h / h - cos h) / h, odd in h: its series to h^15 for |h| <= 1/2
+ * (exact to rounding there, where the difference would cancel), else
+ * directly. */
+static double sinc_c(double h)
+{
+  if (fabs(h) > 0.5)
+    return (sin(h) / h - cos(h)) / h;
+  static const double c[8] = {1.0 / 3,           -1.0 / 30,          1.0 / 840,
+                              -1.0 / 45360,      1.0 / 3991680,      -1.0 / 518918400,
+                              1.0 / 93405312000, -1.0 / 22230464256000};
+  const double x = h * h;
+  double r = c[7];
+  for (int q = 6; q >= 0; q--)
+    r = r * x + c[q];
+  return h * r;
+}
+
+/* Signed area, My and Mz swept by the wave surface z = -eta0 cos(theta),
+ * theta = phi0 + ky y, from y = ya to yb: the integrals of (y z' - z)/2,
+ * (y^2 z' - y z)/3 and (y z z' - z^2)/3, in closed form.  By parts they
+ * are the ends' terms less I0 = ∫z, I1 = ∫y z, I2 = ∫z^2; about the middle
+ * m (theta_m; half-width h = ky d / 2, d = yb - ya; S = sin h / h) those are
+ * -eta0 d cos(theta_m) S, -eta0 (m d cos(theta_m) S - d^2/2 sin(theta_m)
+ * sinc_c(h)) and eta0^2 d/2 (1 + cos(2 theta_m) S cos h), and the ends'
+ * terms come from z_b - z_a = eta0 ky d sin(theta_m) S and z_b + z_a =
+ * -2 eta0 cos(theta_m) cos h: every term a multiple of d (no difference of
+ * large end values: a short chord loses nothing), no division by ky (head
+ * seas, ky = 0, alike), two sine-cosine pairs in all.  Checked against
+ * 40-digit quadrature: errors within a few 1e-13 of the integrand's
+ * magnitude, as the 8-point Gauss rule this replaced. */
 static void surface_moments(const surface *s, double ya, double yb, double *a, double *my,
                             double *mz)
 {
-  static const double gx[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290,
-                               -0.1834346424956498, 0.1834346424956498,  0.5255324099163290,
-                               0.7966664774136267,  0.9602898564975363};
-  static const double gw[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
-                               0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
-                               0.2223810344533745, 0.1012285362903763};
   *a = *my = *mz = 0;
   if (!s->wave || ya == yb)
     return;
-  /* panels of at most 0.5 rad of wave phase: 8-point Gauss is then exact to
-   * rounding for these trigonometric integrands */
-  int np = 1 + (int)(fabs(s->ky * (yb - ya)) / 0.5);
-  if (np > 4096)
-    np = 4096;
-  double h = (yb - ya) / np;
-  for (int p = 0; p < np; p++) {
-    double y0 = ya + p * h;
-    for (int k = 0; k < 8; k++) {
-      double y = y0 + 0.5 * h * (1 + gx[k]), wk = 0.5 * h * gw[k];
-      double z = surf_z(s, y), dz = surf_dz(s, y);
-      *a += wk * 0.5 * (y * dz - z);
-      *my += wk * (y * y * dz - y * z) / 3.0;
-      *mz += wk * (y * z * dz - z * z) / 3.0;
-    }
-  }
+  const double eta = s->eta0, k = s->ky, d = yb - ya, m = 0.5 * (ya + yb), h = 0.5 * k * d;
+  const double th = s->phi0 + k * m;
+  const double st = sin(th), ct = cos(th), sh = sin(h), ch = cos(h);
+  const double S = h == 0 ? 1.0 : sh / h, C = sinc_c(h);
+  const double P = eta * st * k * d * S, Q = -2 * eta * ct * ch; /* z_b - z_a, z_b + z_a */
+  const double c2 = ct * ct - st * st, cos2h = ch * ch - sh * sh;
+  *a = 0.5 * m * P + eta * d * ct * (S - 0.5 * ch);
+  *my = (eta * m * d * ct * (3 * S - 2 * ch) + eta * d * st * ((m * m + 0.25 * d * d) * k * S - 1.5 * d * C)) / 3.0;
+  *mz = (0.5 * m * P * Q + eta * eta * d * (-0.5 + c2 * (0.25 * cos2h - 0.75 * S * ch))) / 3.0;
 }
 
 /* ------------------------------------------------------------- the cut */
