@@ -66,7 +66,7 @@
  * tds_section_measure on the contour (its definitions; area, centroid and
  * girth summed in four lanes, within a few ulp).  At the wave surface the area and
  * centroid are those of the region bounded by the contour and the WAVE
- * surface between the intercepts (exact quadrature of the cosine), beam is
+ * surface between the intercepts (its integrals in closed form), beam is
  * the chord between the intercepts and draught the deepest point below the
  * CALM water z = 0.
  *
