@@ -1028,10 +1028,11 @@ static void cut_run(const tds_wetted_ws *w, double c, size_t ac, size_t ad, size
 {
   const ring_cutter k = ring_cutter_of(w, c);
   const size_t bc = ac + w->ng;
-  for (size_t i = 0; i < len; i++) {
+  /* (two loops: one loop for both edges runs out of vector registers) */
+  for (size_t i = 0; i < len; i++)
     p[2 * i] = ring_cut(&k, ac + i, bc + i);
+  for (size_t i = 0; i < len; i++)
     p[2 * i + 1] = ring_cut(&k, ad + i, bd + i);
-  }
 }
 
 /* Room for need cut edges and loop points. */
