@@ -682,6 +682,35 @@ static void surface_moments(const surface *s, double ya, double yb, double *a, d
   *mz = (0.5 * m * P * Q + eta * eta * d * (-0.5 + c2 * (0.25 * cos2h - 0.75 * S * ch))) / 3.0;
 }
 
+/* Two doubles in one vector register (GCC/Clang vector extension; SSE2 on
+ * x86-64, NEON on arm64), loaded by memcpy: any alignment. */
+typedef double v2d __attribute__((vector_size(16)));
+typedef long long v2l __attribute__((vector_size(16)));
+static inline v2d ld2(const double *p)
+{
+  v2d v;
+  memcpy(&v, p, sizeof v);
+  return v;
+}
+static inline v2d sqrt2(v2d x)
+{
+#if defined(__SSE2__)
+  return __builtin_ia32_sqrtpd(x); /* (correctly rounded, as sqrt) */
+#else
+  return (v2d){sqrt(x[0]), sqrt(x[1])};
+#endif
+}
+/* lanes of a where a > b, of b elsewhere (the scalar maximum's rule) */
+static inline v2d max2(v2d a, v2d b)
+{
+  v2l m = a > b, ai, bi;
+  memcpy(&ai, &a, sizeof ai);
+  memcpy(&bi, &b, sizeof bi);
+  ai = (ai & m) | (bi & ~m);
+  memcpy(&a, &ai, sizeof a);
+  return a;
+}
+
 /* ------------------------------------------------------------- the cut */
 
 /* N'.x' of the rings' vertices, once per attitude (ring layout): all of
@@ -1793,8 +1822,22 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
 /* Signed area (shoelace, implicit closing chord) of points p[0..n-1]. */
 static double shoelace(const tds_pt *p, size_t n)
 {
-  double s = 0;
-  for (size_t i = 0; i < n; i++) {
+  /* (its sign orients a closed piece: in four lanes as measure's sums) */
+  const v2d zero = {0, 0};
+  v2d s0 = zero, s1 = zero;
+  size_t i = 0;
+  for (; i + 5 <= n; i += 4) { /* edges i .. i+3 */
+    const v2d q0 = ld2(&p[i].y), q1 = ld2(&p[i + 1].y), q2 = ld2(&p[i + 2].y),
+              q3 = ld2(&p[i + 3].y), q4 = ld2(&p[i + 4].y);
+    const v2d y01 = __builtin_shuffle(q0, q1, (v2l){0, 2}), z01 = __builtin_shuffle(q0, q1, (v2l){1, 3});
+    const v2d y12 = __builtin_shuffle(q1, q2, (v2l){0, 2}), z12 = __builtin_shuffle(q1, q2, (v2l){1, 3});
+    const v2d y23 = __builtin_shuffle(q2, q3, (v2l){0, 2}), z23 = __builtin_shuffle(q2, q3, (v2l){1, 3});
+    const v2d y34 = __builtin_shuffle(q3, q4, (v2l){0, 2}), z34 = __builtin_shuffle(q3, q4, (v2l){1, 3});
+    s0 += y01 * z12 - y12 * z01;
+    s1 += y23 * z34 - y34 * z23;
+  }
+  double s = (s0[0] + s0[1]) + (s1[0] + s1[1]);
+  for (; i < n; i++) {
     const tds_pt *u = &p[i], *v = &p[i + 1 < n ? i + 1 : 0];
     s += u->y * v->z - v->y * u->z;
   }
@@ -1806,35 +1849,6 @@ static double dist2(tds_pt a, tds_pt b)
 {
   double dy = a.y - b.y, dz = a.z - b.z;
   return dy * dy + dz * dz;
-}
-
-/* Two doubles in one vector register (GCC/Clang vector extension; SSE2 on
- * x86-64, NEON on arm64), loaded by memcpy: any alignment. */
-typedef double v2d __attribute__((vector_size(16)));
-typedef long long v2l __attribute__((vector_size(16)));
-static inline v2d ld2(const double *p)
-{
-  v2d v;
-  memcpy(&v, p, sizeof v);
-  return v;
-}
-static inline v2d sqrt2(v2d x)
-{
-#if defined(__SSE2__)
-  return __builtin_ia32_sqrtpd(x); /* (correctly rounded, as sqrt) */
-#else
-  return (v2d){sqrt(x[0]), sqrt(x[1])};
-#endif
-}
-/* lanes of a where a > b, of b elsewhere (the scalar maximum's rule) */
-static inline v2d max2(v2d a, v2d b)
-{
-  v2l m = a > b, ai, bi;
-  memcpy(&ai, &a, sizeof ai);
-  memcpy(&bi, &b, sizeof bi);
-  ai = (ai & m) | (bi & ~m);
-  memcpy(&a, &ai, sizeof a);
-  return a;
 }
 
 /* One edge's terms into lane sums: the cross product c, its moments and
