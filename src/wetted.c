@@ -1970,13 +1970,6 @@ static int inline_point(tds_pt a, tds_pt b, tds_pt q, double tol)
   return cr * cr <= tol * tol * (wy * wy + wz * wz);
 }
 
-/* Bit j-2 of pass[] for each point j >= 2 that clean's common case
- * (below) pushes when the two before it are p[j-2] and p[j-1]: not a
- * duplicate of p[j-1], not a spike's end, not in line.  The same tests on
- * the same values, 64 points at a time from coordinates copied into
- * arrays (vector lanes); points past 64 CLEAN_WORDS + 1 get no bit (the
- * general steps then).  Returns the words written. */
-#define CLEAN_WORDS 64
 /* Vector lanes for the bit tests: four in the AVX2 build, two in the
  * baseline (each lane the scalar operations: the same bits); the lanes'
  * signs as bits by movmskpd where there is one. */
@@ -2002,6 +1995,13 @@ static inline vnd vn_load(const double *p)
   return v;
 }
 
+/* Bit j-2 of pass[] for each point j >= 2 that clean's common case
+ * (below) pushes when the two before it are p[j-2] and p[j-1]: not a
+ * duplicate of p[j-1], not a spike's end, not in line.  The same tests on
+ * the same values in vector lanes, from the coordinates copied into y and
+ * z (n + VN each) first; points past 64 CLEAN_WORDS + 1 get no bit (the
+ * general steps then).  Returns the words written. */
+#define CLEAN_WORDS 64
 static size_t plain_points(const tds_pt *p, size_t n, double t2, double *restrict y,
                            double *restrict z, uint64_t *pass)
 {
