@@ -458,6 +458,29 @@ static void test_box_wave(const tds_hull *h)
                "hydrodynamic contour: %zu points, ends on z = 0, segment lengths kept (%.2g), chord = beam, turned by %.4f rad",
                r->n, worstlen, q->hydro_angle);
   }
+  /* Beam seas, long wave (length 12 B: half the phase across the section
+   * h = K B / 2 = 0.26, where the surface integrals take their series
+   * branch; the short wave above takes the direct one): the same closed
+   * form for the area and Simpson for the centroid. */
+  {
+    const double KL = 2 * TDS_PI / (12 * BOX_B);
+    tds_wave wl;
+    tds_wave_init(&wl, 0.29, sqrt(g * KL), TDS_PI / 2, 0, g, &e);
+    const tds_wetted_info *ql;
+    tds_wetted_sections(w, xi, &wl, t, NULL, NULL, &ql, &e);
+    const tds_wetted_info *u = &ql[7];
+    const double ph = wl.omega_e * t - KL * u->x1 * cos(wl.heading);
+    const double al = BOX_B * BOX_T + wl.amplitude / KL * (sin(ph + KL * BOX_B / 2) - sin(ph - KL * BOX_B / 2));
+    check_rel("wetted-box-417", u->props.area, al, 1e-12, "beam seas, long wave: area closed form");
+    double la = 0, ly = 0, lz = 0;
+    for (int k = 0; k <= ns; k++) {
+      double y = -BOX_B / 2 + BOX_B * k / ns, wt = (k == 0 || k == ns ? 1 : (k % 2 ? 4 : 2)) * BOX_B / ns / 3;
+      double zs = -tds_wave_elevation(&wl, u->x1, y, t);
+      la += wt * (BOX_T - zs), ly += wt * y * (BOX_T - zs), lz += wt * 0.5 * (BOX_T * BOX_T - zs * zs);
+    }
+    check_abs("wetted-box-418", u->props.cy, ly / la, 1e-10, "beam seas, long wave: centroid y vs Simpson");
+    check_abs("wetted-box-419", u->props.cz, lz / la, 1e-10, "beam seas, long wave: centroid z vs Simpson");
+  }
   /* Amplitude -> 0 recovers calm water, at a heel and an oblique heading:
    * the area changes by at most B η0 (the surface moves by η0 at most) and
    * is the calm answer to rounding at η0 = 0. */
