@@ -69,7 +69,7 @@ struct tds_wetted_ws {
   double *rbox;         /* 6 per ring */
   double *rlo, *rhi;    /* per attitude: N'.x' range of each ring */
   double *pmin, *smax;  /* prefix min of rlo, suffix max of rhi */
-  unsigned dstamp;      /* the rings' D valid when dstamp == astamp */
+  unsigned *rstamp;     /* D of ring r valid when rstamp[r] == astamp */
   double *rx, *ry, *rz; /* the ring vertices' coordinates, one array each (ensure_ring_D) */
   unsigned *rplus;      /* classify: ring r's vertices on the + side */
   double dcap[2];       /* N'.x' of the fore and aft cap centroids */
@@ -432,8 +432,9 @@ int tds_wetted_ws_create(const tds_wetted_geom *g, tds_wetted_ws **out, tds_erro
     w->rhi = malloc(nr * sizeof *w->rhi);
     w->pmin = malloc(nr * sizeof *w->pmin);
     w->smax = malloc(nr * sizeof *w->smax);
+    w->rstamp = calloc(nr, sizeof *w->rstamp);
     w->rplus = calloc(nr, sizeof *w->rplus);
-    if (!w->rbox || !w->rlo || !w->rhi || !w->pmin || !w->smax || !w->rplus) {
+    if (!w->rbox || !w->rlo || !w->rhi || !w->pmin || !w->smax || !w->rstamp || !w->rplus) {
       rc = tds_error_set(err, TDS_ENOMEM, "wetted: out of memory");
       goto fail;
     }
@@ -576,6 +577,7 @@ void tds_wetted_ws_free(tds_wetted_ws *w)
   free(w->rhi);
   free(w->pmin);
   free(w->smax);
+  free(w->rstamp);
   free(w->rplus);
   free(w->rx);
   free(w->ry);
@@ -713,20 +715,19 @@ static inline v2d max2(v2d a, v2d b)
 
 /* ------------------------------------------------------------- the cut */
 
-/* N'.x' of the rings' vertices, once per attitude (ring layout): all of
- * them in one vector pass when the first is asked for (the planes of a
- * general attitude reach nearly every ring; one pass is cheaper than
- * ring by ring). */
-static void ensure_ring_D(tds_wetted_ws *w)
+/* N'.x' of ring r's vertices, once per attitude (ring layout).  Ring by
+ * ring on demand: a pass over every ring at the first need costs the
+ * head-sea route (whose planes reach a few rings; +1.7 % instructions an
+ * attitude) and gains nothing at general attitudes. */
+static void ensure_ring_D(tds_wetted_ws *w, size_t r)
 {
-  if (w->dstamp == w->astamp)
+  if (w->rstamp[r] == w->astamp)
     return;
-  w->dstamp = w->astamp;
+  w->rstamp[r] = w->astamp;
   const double n0 = w->N[0], n1 = w->N[1], n2 = w->N[2];
   const double *restrict X = w->rx, *restrict Y = w->ry, *restrict Z = w->rz;
   double *restrict D = w->D;
-  const size_t nv = w->nring * w->ng;
-  for (size_t v = 0; v < nv; v++)
+  for (size_t v = r * w->ng; v < (r + 1) * w->ng; v++) /* (the same sums, in vector lanes) */
     D[v] = n0 * X[v] + n1 * Y[v] + n2 * Z[v];
 }
 
@@ -736,7 +737,8 @@ static void ensure_ring_D(tds_wetted_ws *w)
 static void ensure_D(tds_wetted_ws *w, size_t g)
 {
   if (w->bands && g >= 1 && g < w->nring) {
-    ensure_ring_D(w);
+    ensure_ring_D(w, g - 1);
+    ensure_ring_D(w, g);
     return;
   }
   if (w->gstamp[g] == w->astamp)
@@ -795,7 +797,8 @@ static void new_attitude(tds_wetted_ws *w, const double xi[6])
   w->sym_att = rr[1] == 0 && rr[3] == 0 && rr[5] == 0 && rr[7] == 0 && w->f.t[1] == 0;
   if (++w->astamp == 0) {
     memset(w->gstamp, 0, w->ngroup * sizeof *w->gstamp);
-    w->dstamp = 0;
+    if (w->rstamp)
+      memset(w->rstamp, 0, w->nring * sizeof *w->rstamp);
     w->astamp = 1;
   }
   for (size_t g = 0; g < w->ngroup; g++)
