@@ -20,6 +20,7 @@
 
 #include "cpu.h"
 #include "linalg.h"
+#include "vecext.h"
 
 #define EULER_GAMMA 0.57721566490153286061
 #define NRHS 7 /* Im parts of W0r, W0i, W1r, W1i; 3 modes */
@@ -492,29 +493,7 @@ static void waterline(const tds_mapping *m, double *y_src, double *beam)
   *beam = 2 * m->a * (1 + odd);
 }
 
-/* Two doubles in one vector register (SSE2 on x86-64, NEON on arm64;
- * GCC/Clang vector extension); loads and stores by memcpy, so any
- * alignment is fine. */
-typedef double v2d __attribute__((vector_size(16)));
-static inline v2d ld2(const double *p)
-{
-  v2d v;
-  memcpy(&v, p, sizeof v);
-  return v;
-}
-static inline void st2(double *p, v2d v) { memcpy(p, &v, sizeof v); }
-#ifdef __AVX__
-/* Four doubles in one AVX register (the AVX2 build; the baseline build
- * keeps to v2d: GCC's split of wider vectors into SSE2 is slow). */
-typedef double v4d __attribute__((vector_size(32)));
-static inline v4d ld4(const double *p)
-{
-  v4d v;
-  memcpy(&v, p, sizeof v);
-  return v;
-}
-static inline void st4(double *p, v4d v) { memcpy(p, &v, sizeof v); }
-#endif
+/* (v2d, v4d and their loads and stores: vecext.h) */
 
 /* ---- e^u E1(u) at many points: the series in vector lanes ---- */
 #ifdef __AVX__

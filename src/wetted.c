@@ -14,6 +14,7 @@
 #include "cpu.h"
 #include "hydrostatics.h"
 #include "meshclip.h"
+#include "vecext.h"
 
 enum { SEG_DECK = 1, SEG_CAP = 2 }; /* what a contour segment lies on */
 
@@ -684,16 +685,7 @@ static void surface_moments(const surface *s, double ya, double yb, double *a, d
   *mz = (0.5 * m * P * Q + eta * eta * d * (-0.5 + c2 * (0.25 * cos2h - 0.75 * S * ch))) / 3.0;
 }
 
-/* Two doubles in one vector register (GCC/Clang vector extension; SSE2 on
- * x86-64, NEON on arm64), loaded by memcpy: any alignment. */
-typedef double v2d __attribute__((vector_size(16)));
-typedef long long v2l __attribute__((vector_size(16)));
-static inline v2d ld2(const double *p)
-{
-  v2d v;
-  memcpy(&v, p, sizeof v);
-  return v;
-}
+/* (v2d, v2l, ld2 and the AVX build's v4d: vecext.h) */
 static inline v2d sqrt2(v2d x)
 {
 #if defined(__SSE2__)
@@ -1978,25 +1970,21 @@ static int inline_point(tds_pt a, tds_pt b, tds_pt q, double tol)
  * signs as bits by movmskpd where there is one. */
 #if defined(__AVX__)
 #define VN 4
-typedef double vnd __attribute__((vector_size(32)));
-typedef long long vnl __attribute__((vector_size(32)));
+typedef v4d vnd;
+typedef v4l vnl;
+static inline vnd vn_load(const double *p) { return ld4(p); }
 static inline unsigned vn_mask(vnl m) { return (unsigned)__builtin_ia32_movmskpd256((vnd)m); }
 #else
 #define VN 2
 typedef v2d vnd;
 typedef v2l vnl;
+static inline vnd vn_load(const double *p) { return ld2(p); }
 #if defined(__SSE2__)
 static inline unsigned vn_mask(vnl m) { return (unsigned)__builtin_ia32_movmskpd((vnd)m); }
 #else
 static inline unsigned vn_mask(vnl m) { return (unsigned)((m[0] & 1) | (m[1] & 2)); }
 #endif
 #endif
-static inline vnd vn_load(const double *p)
-{
-  vnd v;
-  memcpy(&v, p, sizeof v);
-  return v;
-}
 
 /* Bit j-2 of pass[] for each point j >= 2 that clean's common case
  * (below) pushes when the two before it are p[j-2] and p[j-1]: not a
