@@ -121,14 +121,16 @@ static void clip_tri(const double *xyz, const int *ix, const double d[3], const 
  * first (clip_tri's a, b, c), their coordinates and invariants copied in
  * per-field arrays, so that clip_tri's arithmetic runs in vector lanes
  * (each lane its operations in their order) and its sums follow in the
- * triangles' order: the same bits as clip_tri one by one. */
+ * triangles' order: the same bits as clip_tri one by one.  The corners'
+ * distances are formed there too, by the vertex pass's arithmetic (the
+ * same values), so that a caller needs only their signs. */
 #define CUT_CHUNK 64
 typedef struct {
   size_t n;
   double a[3][CUT_CHUNK], b[3][CUT_CHUNK], c[3][CUT_CHUNK]; /* lone vertex a */
-  double da[CUT_CHUNK], db[CUT_CHUNK], dc[CUT_CHUNK];
   double pt[8][CUT_CHUNK];
-  unsigned char two[CUT_CHUNK]; /* wet == 2: the whole triangle less the dry corner */
+  uint64_t two[CUT_CHUNK]; /* all ones when wet == 2: the whole triangle less the dry corner
+                            * (as wide as the doubles, so that the loop's vectors are) */
 } cut_chunk;
 
 /* m all ones: a, else b, by their bits (a branch-free select, so that the
@@ -158,12 +160,16 @@ static void cut_flush(cut_chunk *ch, const double *p0, const tds_meshclip_plane 
   double vv[CUT_CHUNK], mm[3][CUT_CHUNK], aa[CUT_CHUNK];
   double lw[6][CUT_CHUNK]; /* the lid's cr / 2, (u0 + u1) cr / 6, ... */
   const double p00 = p0[0], p01 = p0[1], p02 = p0[2], p03 = p0[3], p04 = p0[4];
+  const double pn0 = pl->n[0], pn1 = pl->n[1], pn2 = pl->n[2], pc0 = pl->c;
   const int lid = pl->eu != NULL;
   const double e0 = lid ? pl->eu[0] : 0, e1 = lid ? pl->eu[1] : 0, e2 = lid ? pl->eu[2] : 0;
   const double f0 = lid ? pl->ev[0] : 0, f1 = lid ? pl->ev[1] : 0, f2 = lid ? pl->ev[2] : 0;
   for (size_t j = 0; j < n; j++) {
-    const double da = ch->da[j], sb = da / (da - ch->db[j]), sc = da / (da - ch->dc[j]);
     const double ax = ch->a[0][j], ay = ch->a[1][j], az = ch->a[2][j];
+    const double da = pn0 * ax + pn1 * ay + pn2 * az - pc0, /* (the vertex pass's sums) */
+        db = pn0 * ch->b[0][j] + pn1 * ch->b[1][j] + pn2 * ch->b[2][j] - pc0,
+                 dc = pn0 * ch->c[0][j] + pn1 * ch->c[1][j] + pn2 * ch->c[2][j] - pc0;
+    const double sb = da / (da - db), sc = da / (da - dc);
     const double qx = ax - p00, qy = ay - p01, qz = az - p02;
     const double bx = ax + sb * (ch->b[0][j] - ax) - p00, by = ay + sb * (ch->b[1][j] - ay) - p01,
                  bz = az + sb * (ch->b[2][j] - az) - p02; /* pb */
@@ -179,7 +185,7 @@ static void cut_flush(cut_chunk *ch, const double *p0, const tds_meshclip_plane 
     const double n0 = vf * (p00 + ch->pt[4][j]) / 4.0 - m0,
                  n1 = vf * (p01 + ch->pt[5][j]) / 4.0 - m1,
                  n2 = vf * (p02 + ch->pt[6][j]) / 4.0 - m2; /* the whole less the corner */
-    const uint64_t two = -(uint64_t)ch->two[j]; /* all ones when wet == 2 */
+    const uint64_t two = ch->two[j];
     vv[j] = sel(two, vf - v, v);
     aa[j] = sel(two, ch->pt[7][j] - area, area);
     mm[0][j] = sel(two, n0, m0), mm[1][j] = sel(two, n1, m1), mm[2][j] = sel(two, n2, m2);
@@ -196,37 +202,41 @@ static void cut_flush(cut_chunk *ch, const double *p0, const tds_meshclip_plane 
     lw[4][j] = (v0 * v0 + v0 * v1 + v1 * v1) * cr / 12;
     lw[5][j] = (u0 * v1 + 2 * u0 * v0 + 2 * u1 * v1 + u1 * v0) * cr / 24;
   }
-  for (size_t j = 0; j < n; j++) {
-    r->volume += vv[j];
-    r->mom[0] += mm[0][j], r->mom[1] += mm[1][j], r->mom[2] += mm[2][j];
-    r->wetted_area += aa[j];
-  }
+  /* (the eleven running sums in one loop: their chains overlap) */
   if (lid) {
     for (size_t j = 0; j < n; j++) {
+      r->volume += vv[j];
+      r->mom[0] += mm[0][j], r->mom[1] += mm[1][j], r->mom[2] += mm[2][j];
+      r->wetted_area += aa[j];
       r->wpa += lw[0][j], r->wu += lw[1][j], r->wv += lw[2][j];
       r->wuu += lw[3][j], r->wvv += lw[4][j], r->wuv += lw[5][j];
     }
     r->ncut += n;
+  } else {
+    for (size_t j = 0; j < n; j++) {
+      r->volume += vv[j];
+      r->mom[0] += mm[0][j], r->mom[1] += mm[1][j], r->mom[2] += mm[2][j];
+      r->wetted_area += aa[j];
+    }
   }
   ch->n = 0;
 }
 
-/* Cut triangle ix (distances d, 1 or 2 of them > 0) into the chunk. */
-static void cut_push(cut_chunk *ch, const double *xyz, const int *ix, const double d[3],
+/* Cut triangle ix (corner k wet: w[k], 1 or 2 of them) into the chunk. */
+static void cut_push(cut_chunk *ch, const double *xyz, const int *ix, const int w[3],
                      const double *pt, const double *p0, const tds_meshclip_plane *pl,
                      tds_meshclip_result *r)
 {
-  const int wet = (d[0] > 0) + (d[1] > 0) + (d[2] > 0);
-  const int i = wet == 1 ? (d[0] > 0 ? 0 : d[1] > 0 ? 1 : 2) : (d[0] > 0 ? (d[1] > 0 ? 2 : 1) : 0);
+  const int wet = w[0] + w[1] + w[2];
+  const int i = wet == 1 ? (w[0] ? 0 : w[1] ? 1 : 2) : (w[0] ? (w[1] ? 2 : 1) : 0);
   const int i1 = i == 2 ? 0 : i + 1, i2 = i1 == 2 ? 0 : i1 + 1;
   const double *a = &xyz[3 * ix[i]], *b = &xyz[3 * ix[i1]], *c = &xyz[3 * ix[i2]];
   const size_t j = ch->n++;
   for (int k = 0; k < 3; k++)
     ch->a[k][j] = a[k], ch->b[k][j] = b[k], ch->c[k][j] = c[k];
-  ch->da[j] = d[i], ch->db[j] = d[i1], ch->dc[j] = d[i2];
   for (int k = 0; k < 8; k++)
     ch->pt[k][j] = pt[k];
-  ch->two[j] = wet == 2;
+  ch->two[j] = wet == 2 ? ~(uint64_t)0 : 0;
   if (ch->n == CUT_CHUNK)
     cut_flush(ch, p0, pl, r);
 }
@@ -251,6 +261,17 @@ static void finish(const double *p0, const wetsum *f, tds_meshclip_result *r)
   }
 }
 
+/* A fully wet triangle t (pre) into f. */
+static inline void wet_tri(const double *pre, size_t t, const double *p0, wetsum *f)
+{
+  /* det(a-p0, b-p0, c-p0) = det(a,b,c) - p0·(a×b + b×c + c×a) */
+  const double *p = pre + 8 * t;
+  double v = p[0] - (p0[0] * p[1] + p0[1] * p[2] + p0[2] * p[3]);
+  f->v += v;
+  f->m0 += v * p[4], f->m1 += v * p[5], f->m2 += v * p[6];
+  f->a += p[7];
+}
+
 /* One triangle (pre: fully wet ones in f, cut ones into the chunk). */
 static inline void one_tri(const double *xyz, const int *tri, const double *pre, size_t t,
                            const double *dist, const double *p0, const tds_meshclip_plane *pl,
@@ -258,22 +279,18 @@ static inline void one_tri(const double *xyz, const int *tri, const double *pre,
 {
   const int *ix = &tri[3 * t];
   double d[3] = {dist[ix[0]], dist[ix[1]], dist[ix[2]]};
-  int wet = (d[0] > 0) + (d[1] > 0) + (d[2] > 0);
+  int w[3] = {d[0] > 0, d[1] > 0, d[2] > 0}, wet = w[0] + w[1] + w[2];
   if (wet == 0)
     return;
   if (!pre) {
     clip_tri(xyz, ix, d, p0, pl, r);
     return;
   }
-  if (wet == 3) { /* det(a-p0, b-p0, c-p0) = det(a,b,c) - p0·(a×b + b×c + c×a) */
-    const double *p = pre + 8 * t;
-    double v = p[0] - (p0[0] * p[1] + p0[1] * p[2] + p0[2] * p[3]);
-    f->v += v;
-    f->m0 += v * p[4], f->m1 += v * p[5], f->m2 += v * p[6];
-    f->a += p[7];
+  if (wet == 3) {
+    wet_tri(pre, t, p0, f);
     return;
   }
-  cut_push(ch, xyz, ix, d, pre + 8 * t, p0, pl, r);
+  cut_push(ch, xyz, ix, w, pre + 8 * t, p0, pl, r);
 }
 
 void tds_meshclip(const double *xyz, size_t nvert, const int *tri, const double *pre, size_t ntri,
@@ -518,18 +535,17 @@ static void banded_wet(void *ctx, size_t t0, size_t t1)
 static void banded_cut(void *ctx, size_t t)
 {
   banded_ctx *c = ctx;
-  /* the quad's depths (a ring half found by bisection has its flags only),
-   * by the vertex pass's arithmetic */
-  const size_t ng = c->b->ng, q = t / 2, r = q / ng, k = q % ng, k1 = k + 1 < ng ? k + 1 : 0;
-  const size_t vs[4] = {r * ng + k, r * ng + k1, (r + 1) * ng + k, (r + 1) * ng + k1};
-  const double *n = c->pl->n;
-  const double n0 = n[0], n1 = n[1], n2 = n[2], cc = c->pl->c;
-  for (int i = 0; i < 4; i++) {
-    const double *x = &c->xyz[3 * vs[i]];
-    c->dist[vs[i]] = n0 * x[0] + n1 * x[1] + n2 * x[2] - cc;
+  /* the quad's two triangles by their corners' flags (the interior rings
+   * have no depths: cut_flush forms those of the cut triangles) */
+  const unsigned char *wf = c->pl->wet;
+  for (size_t u = t; u < t + 2; u++) {
+    const int *ix = &c->tri[3 * u];
+    const int w[3] = {wf[ix[0]], wf[ix[1]], wf[ix[2]]}, wet = w[0] + w[1] + w[2];
+    if (wet == 3)
+      wet_tri(c->pre, u, c->p0, c->f);
+    else if (wet)
+      cut_push(c->ch, c->xyz, ix, w, c->pre + 8 * u, c->p0, c->pl, c->r);
   }
-  one_tri(c->xyz, c->tri, c->pre, t, c->dist, c->p0, c->pl, c->f, c->r, c->ch);
-  one_tri(c->xyz, c->tri, c->pre, t + 1, c->dist, c->p0, c->pl, c->f, c->r, c->ch);
 }
 
 /* Add 2 h + s into s (the half's integrals twice, the rest once). */
