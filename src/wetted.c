@@ -5,6 +5,7 @@
 #include "wetted.h"
 
 #include <float.h>
+#include <limits.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -41,7 +42,10 @@ struct tds_wetted_ws {
   double *xsec;
   double h_g, lcg, scale, xmid, eps;
   /* topology, built once */
-  int *nb;              /* 3 ntri: 3 t' + j' = the edge across edge j of t */
+  int *nb;              /* 3 ntri: 3 t' + j' = the edge across edge j of t (creation only) */
+  int *wrec;            /* 8 ntri, the walk's record of triangle t (one cache line a
+                         * step): its vertices, its SEG_* type, the triangles across
+                         * its edges 0, 1, 2, and its visit stamp (tstamp) */
   unsigned char *ttype; /* SEG_* of each triangle */
   size_t ngroup;        /* ring intervals and caps */
   size_t *gt0;          /* triangles of group g: gt[gt0[g] .. gt0[g+1]) */
@@ -54,7 +58,7 @@ struct tds_wetted_ws {
   unsigned *gstamp, astamp; /* D valid for group g when gstamp[g] == astamp */
   double *D;                /* N'.x' of each vertex */
   unsigned char *side;      /* 1: vertex on the + side of the current plane */
-  unsigned *tvisit, tstamp;
+  unsigned tstamp;       /* triangle t visited by this plane's walks: wrec[8 t + 7] == tstamp */
   int *cand;
   /* ring bands (hull room layout): rings of ng vertices, band r between
    * rings r and r+1, quads split along (r,k)-(r+1,k+1) */
@@ -71,7 +75,7 @@ struct tds_wetted_ws {
   double *rlo, *rhi;    /* per attitude: N'.x' range of each ring */
   double *pmin, *smax;  /* prefix min of rlo, suffix max of rhi */
   unsigned *rstamp;     /* D of ring r valid when rstamp[r] == astamp */
-  double *rx, *ry, *rz; /* the ring vertices' coordinates, one array each (ensure_ring_D) */
+  double *rx, *ry, *rz; /* the vertices' coordinates, one array each (ensure_ring_D) */
   unsigned *rplus;      /* classify: ring r's vertices on the + side */
   double dcap[2];       /* N'.x' of the fore and aft cap centroids */
   int mirror;           /* ring vertex (r, ng-1-k) is the mirror image (y -> -y) of (r, k),
@@ -359,11 +363,10 @@ int tds_wetted_ws_create(const tds_wetted_geom *g, tds_wetted_ws **out, tds_erro
   w->ttype = calloc(w->ntri, 1);
   w->D = malloc(w->nvert * sizeof *w->D);
   w->side = calloc(w->nvert, 1);
-  w->tvisit = calloc(w->ntri, sizeof *w->tvisit);
   w->sec = calloc(w->nsec, sizeof *w->sec);
   w->hyd = calloc(w->nsec, sizeof *w->hyd);
   w->info = calloc(w->nsec, sizeof *w->info);
-  if (!w->xsec || !w->nb || !w->ttype || !w->D || !w->side || !w->tvisit || !w->sec || !w->hyd || !w->info) {
+  if (!w->xsec || !w->nb || !w->ttype || !w->D || !w->side || !w->sec || !w->hyd || !w->info) {
     tds_error_set(err, rc, "wetted: out of memory");
     goto fail;
   }
@@ -392,6 +395,19 @@ int tds_wetted_ws_create(const tds_wetted_geom *g, tds_wetted_ws **out, tds_erro
     if (deck)
       w->ttype[t] = SEG_DECK;
   }
+  w->wrec = malloc(8 * w->ntri * sizeof *w->wrec);
+  if (!w->wrec) {
+    rc = tds_error_set(err, TDS_ENOMEM, "wetted: out of memory");
+    goto fail;
+  }
+  for (size_t t = 0; t < w->ntri; t++) {
+    int *rc8 = &w->wrec[8 * t];
+    for (int j = 0; j < 3; j++)
+      rc8[j] = w->tri[3 * t + j], rc8[4 + j] = w->nb[3 * t + j] / 3;
+    rc8[3] = w->ttype[t], rc8[7] = 0;
+  }
+  free(w->nb); /* (in the records now) */
+  w->nb = NULL;
 
   /* Ring bands: verify the layout the shortcut relies on.  Each quad k of
    * every band is split along (r,k)-(r+1,k+1) (type 0) or along
@@ -450,14 +466,16 @@ int tds_wetted_ws_create(const tds_wetted_geom *g, tds_wetted_ws **out, tds_erro
         }
     }
     w->bands = 1;
-    w->rx = malloc(nr * ngv * sizeof *w->rx);
-    w->ry = malloc(nr * ngv * sizeof *w->ry);
-    w->rz = malloc(nr * ngv * sizeof *w->rz);
+    /* (every vertex, the two cap centroids after the rings: the walk's
+     * cut points take them too) */
+    w->rx = malloc(m->nvert * sizeof *w->rx);
+    w->ry = malloc(m->nvert * sizeof *w->ry);
+    w->rz = malloc(m->nvert * sizeof *w->rz);
     if (!w->rx || !w->ry || !w->rz) {
       rc = tds_error_set(err, TDS_ENOMEM, "wetted: out of memory");
       goto fail;
     }
-    for (size_t v = 0; v < nr * ngv; v++)
+    for (size_t v = 0; v < m->nvert; v++)
       w->rx[v] = m->xyz[3 * v], w->ry[v] = m->xyz[3 * v + 1], w->rz[v] = m->xyz[3 * v + 2];
     w->tpat = malloc(2 * (nr - 1) * ngv);
     const size_t nwd = (ngv + 63) / 64;
@@ -555,6 +573,7 @@ void tds_wetted_ws_free(tds_wetted_ws *w)
   free(w->info);
   free(w->xsec);
   free(w->nb);
+  free(w->wrec);
   free(w->ttype);
   free(w->gt0);
   free(w->gt);
@@ -567,7 +586,6 @@ void tds_wetted_ws_free(tds_wetted_ws *w)
   free(w->gstamp);
   free(w->D);
   free(w->side);
-  free(w->tvisit);
   free(w->cand);
   free(w->rbox);
   free(w->diag);
@@ -841,24 +859,54 @@ static tds_pt cut_point(const tds_wetted_ws *w, size_t a, size_t b, double c)
   return q;
 }
 
-/* Walk one closed loop from crossing triangle t0 (4.5)-(4.6). */
+static int edges_reserve(tds_wetted_ws *w, size_t need);
+static void cut_points(const tds_wetted_ws *w, double c, const int *restrict ea,
+                       const int *restrict eb, size_t n, tds_pt *restrict p);
+
+/* Walk one closed loop from crossing triangle t0 (4.5)-(4.6).  The steps
+ * are a chain of dependent loads (triangle -> sides -> exit edge -> the
+ * triangle across it), each triangle's record in one cache line; the cut
+ * edges are noted on the way and their points made after (the same
+ * points: cut_point's arithmetic, in the loop's order). */
 static int walk(tds_wetted_ws *w, int t0, double c)
 {
   int t = t0;
-  size_t steps = 0;
+  size_t steps = 0, ln = w->ln, cap = w->lcap < w->ecap ? w->lcap : w->ecap;
+  const size_t l0 = ln, maxs = w->ntri;
+  const unsigned char *sd = w->side;
+  const int *wr = w->wrec;
+  int *wv = w->wrec;
+  const unsigned stamp = w->tstamp;
+  int *ea = w->ea, *eb = w->eb;
+  unsigned char *lt = w->lt;
   do {
-    w->tvisit[t] = w->tstamp;
-    int j = exit_edge[tri_code(w, t)];
+    wv[8 * t + 7] = (int)stamp; /* (in the record's line: a store that hits) */
+    const int *rc = &wr[8 * t];
+    for (int q = 4; q < 7; q++) /* the next record is one of these (one is the last) */
+      __builtin_prefetch(&wr[8 * rc[q]]);
+    int j = exit_edge[(unsigned)sd[rc[0]] | (unsigned)sd[rc[1]] << 1 | (unsigned)sd[rc[2]] << 2];
     if (j < 0) /* cannot happen on a closed oriented mesh */
       break;
-    const int *tv = &w->tri[3 * t];
-    if (w->ln == w->lcap && loop_reserve(w, w->ln + 1) != TDS_OK)
-      return TDS_ENOMEM;
-    w->lp[w->ln] = cut_point(w, (size_t)tv[j], (size_t)tv[j == 2 ? 0 : j + 1], c);
-    w->lt[w->ln] = w->ttype[t];
-    w->ln++;
-    t = w->nb[3 * t + j] / 3;
-  } while (t != t0 && ++steps <= w->ntri);
+    if (ln >= cap) { /* (room for the loop's points and its edges) */
+      w->ln = ln;
+      if (ln == w->lcap && loop_reserve(w, ln + 1) != TDS_OK)
+        return TDS_ENOMEM;
+      if (ln >= w->ecap && edges_reserve(w, w->lcap) != TDS_OK)
+        return TDS_ENOMEM;
+      cap = w->lcap < w->ecap ? w->lcap : w->ecap;
+      ea = w->ea, eb = w->eb, lt = w->lt;
+    }
+    ea[ln] = rc[j], eb[ln] = rc[j == 2 ? 0 : j + 1];
+    lt[ln] = (unsigned char)rc[3];
+    ln++;
+    t = rc[4 + j];
+  } while (t != t0 && ++steps <= maxs);
+  w->ln = ln;
+  if (w->rx) /* (the coordinate arrays: in vectors) */
+    cut_points(w, c, w->ea + l0, w->eb + l0, w->ln - l0, w->lp + l0);
+  else
+    for (size_t i = l0; i < w->ln; i++)
+      w->lp[i] = cut_point(w, (size_t)w->ea[i], (size_t)w->eb[i], c);
   int ok = 1;
   GROW(w->ls, w->lscap, w->nl + 2, ok);
   if (!ok)
@@ -1437,8 +1485,9 @@ static long ring_through(const tds_wetted_ws *w, double c, int tie)
 static int cut_loops(tds_wetted_ws *w, double c, int tie, double zdry, int *shortcut)
 {
   *shortcut = 0;
-  if (++w->tstamp == 0) {
-    memset(w->tvisit, 0, w->ntri * sizeof *w->tvisit);
+  if (++w->tstamp > INT_MAX) { /* (the stamps are ints) */
+    for (size_t t = 0; t < w->ntri; t++)
+      w->wrec[8 * t + 7] = 0;
     w->tstamp = 1;
   }
   w->ln = 0;
@@ -1460,11 +1509,33 @@ static int cut_loops(tds_wetted_ws *w, double c, int tie, double zdry, int *shor
   if (one)
     return one > 0 ? TDS_OK : TDS_ENOMEM;
   for (size_t k = 0; k < nc; k++) {
-    size_t g = (size_t)w->cand[k];
-    for (size_t q = w->gt0[g]; q < w->gt0[g + 1]; q++) {
+    size_t g = (size_t)w->cand[k], q = w->gt0[g];
+    if (w->bands && g >= 1 && g < w->nring) {
+      /* a band's triangles are its first 2 ng (in order: t < 2 (nring-1) ng
+       * are the bands'): only a quad whose corners differ in side can be
+       * cut, the others are skipped by their sides, not triangle by
+       * triangle (the same triangles walked, in the same order) */
+      const size_t ng = w->ng, r = g - 1;
+      const unsigned char *s0 = w->side + r * ng, *s1 = s0 + ng;
+      for (size_t j = 0; j < ng; j++) {
+        const size_t j1 = j + 1 < ng ? j + 1 : 0;
+        const unsigned sum = (unsigned)s0[j] + s0[j1] + s1[j] + s1[j1];
+        if (sum == 0 || sum == 4)
+          continue;
+        for (int t = (int)(2 * (r * ng + j)); t <= (int)(2 * (r * ng + j)) + 1; t++) {
+          unsigned code = tri_code(w, t);
+          if (code == 0 || code == 7 || w->wrec[8 * t + 7] == (int)w->tstamp)
+            continue;
+          if (walk(w, t, c) != TDS_OK)
+            return TDS_ENOMEM;
+        }
+      }
+      q += 2 * ng;
+    }
+    for (; q < w->gt0[g + 1]; q++) {
       int t = w->gt[q];
       unsigned code = tri_code(w, t);
-      if (code == 0 || code == 7 || w->tvisit[t] == w->tstamp)
+      if (code == 0 || code == 7 || w->wrec[8 * t + 7] == (int)w->tstamp)
         continue;
       if (walk(w, t, c) != TDS_OK)
         return TDS_ENOMEM;
