@@ -1634,13 +1634,17 @@ static int closed_piece(tds_wetted_ws *w, const tds_pt *p, const unsigned char *
 {
   if (arc_open(w, 1) != TDS_OK)
     return TDS_ENOMEM;
+  int ok = 1;
+  GROW(w->ap, w->acap, w->an + m, ok);
+  if (!ok)
+    return TDS_ENOMEM;
   arc_rec *r = &w->arcs[w->narc - 1];
-  for (size_t j = 0; j < m; j++) {
-    if (arc_push(w, p[j]) != TDS_OK)
-      return TDS_ENOMEM;
-    r = &w->arcs[w->narc - 1];
-    r->seg |= ty[j];
-  }
+  memcpy(w->ap + w->an, p, m * sizeof *p); /* (the whole loop, as arc_push would) */
+  w->an += m;
+  unsigned char sg = 0;
+  for (size_t j = 0; j < m; j++)
+    sg |= ty[j];
+  r->seg |= sg;
   r->n = w->an - r->start;
   return TDS_OK;
 }
@@ -2478,9 +2482,22 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
   } else {
     /* from the highest point, in the sense of a wet contour (negative
      * shoelace in (y, z down): port -> keel -> starboard) */
+    /* (the least z in four running minima, then the first point there of
+     * least y: the first lexicographic minimum of (z, y), as one pass
+     * comparing point by point would find) */
+    double zm[4] = {src[0].z, src[0].z, src[0].z, src[0].z};
+    size_t i4 = 0;
+    for (; i4 + 4 <= n; i4 += 4)
+      for (int q = 0; q < 4; q++)
+        zm[q] = src[i4 + q].z < zm[q] ? src[i4 + q].z : zm[q];
+    for (; i4 < n; i4++)
+      zm[0] = src[i4].z < zm[0] ? src[i4].z : zm[0];
+    const double zmin = fmin(fmin(zm[0], zm[1]), fmin(zm[2], zm[3]));
     size_t top = 0;
-    for (size_t i = 1; i < n; i++)
-      if (src[i].z < src[top].z || (src[i].z == src[top].z && src[i].y < src[top].y))
+    while (!(src[top].z == zmin))
+      top++;
+    for (size_t i = top + 1; i < n; i++)
+      if (src[i].z == zmin && src[i].y < src[top].y)
         top = i;
     int rev = shoelace(src, n) > 0;
     if (!rev) { /* src[top], src[top+1], ... round */
