@@ -1418,7 +1418,6 @@ static size_t classify(tds_wetted_ws *w, double c, int tie, size_t *gfirst, size
   long last = -1; /* ring layout: the rings classified so far (in order) */
   for (size_t g = *gfirst; g < w->ngroup && g <= *glast; g++)
     if (w->ghit[g]) { /* (groups_reached's test) */
-      ensure_D(w, g);
       if (w->bands && g >= 1 && g < w->nring) { /* a band: its two rings, each once */
         const size_t ng = w->ng;
         for (size_t r = g - 1; r <= g; r++) {
@@ -1426,8 +1425,32 @@ static size_t classify(tds_wetted_ws *w, double c, int tie, size_t *gfirst, size
             continue;
           last = (long)r;
           unsigned np = 0;
-          const double *D = w->D + r * ng;
+          double *D = w->D + r * ng;
           unsigned char *sd = w->side + r * ng;
+          if (w->rstamp[r] != w->astamp) { /* its depths and sides in one pass */
+            w->rstamp[r] = w->astamp;
+            const double n0 = w->N[0], n1 = w->N[1], n2 = w->N[2];
+            const double *restrict X = w->rx + r * ng, *restrict Y = w->ry + r * ng,
+                                   *restrict Z = w->rz + r * ng;
+            if (tie) /* (ensure_ring_D's sums; the sides below) */
+              for (size_t k = 0; k < ng; k++) {
+                const double d = n0 * X[k] + n1 * Y[k] + n2 * Z[k];
+                D[k] = d;
+                unsigned char t = d >= lo;
+                sd[k] = t;
+                np += t;
+              }
+            else
+              for (size_t k = 0; k < ng; k++) {
+                const double d = n0 * X[k] + n1 * Y[k] + n2 * Z[k];
+                D[k] = d;
+                unsigned char t = d > hi;
+                sd[k] = t;
+                np += t;
+              }
+            w->rplus[r] = np;
+            continue;
+          }
           if (tie) /* d > hi || d >= lo is d >= lo */
             for (size_t k = 0; k < ng; k++) {
               unsigned char t = D[k] >= lo;
@@ -1447,6 +1470,7 @@ static size_t classify(tds_wetted_ws *w, double c, int tie, size_t *gfirst, size
           w->cand[nc++] = (int)g;
         continue;
       }
+      ensure_D(w, g);
       unsigned np = 0, nv = (unsigned)(w->gv0[g + 1] - w->gv0[g]);
       for (size_t q = w->gv0[g]; q < w->gv0[g + 1]; q++) {
         double d = w->D[w->gv[q]];
