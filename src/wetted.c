@@ -1839,12 +1839,17 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
     else if (s0 == m)
       s0 = j;
   }
-  if (nwet < m && !w->opts.plain_clip) { /* every edge one sample (under half a radian of
-                                            * wave phase): the runs */
+  if (nwet < m && !w->opts.plain_clip) {
+    /* every edge one sample (under half a radian of wave phase: edge_samples'
+     * test), or wholly above the band or wholly below it (its samples all
+     * dry or all wet, as its ends: they change nothing in the walk below,
+     * e.g. a dry deck edge across the section): the runs */
     int one = 1;
-    for (size_t j = 0; j + 1 < m; j++)
-      one &= fabs(s->ky * (p[j + 1].y - p[j].y)) * 2.0 < 1; /* (edge_samples' test) */
-    one &= fabs(s->ky * (p[0].y - p[m - 1].y)) * 2.0 < 1;
+    for (size_t j = 0; j < m; j++) {
+      const tds_pt a = p[j], b = p[j + 1 < m ? j + 1 : 0];
+      const int out = (a.z < zlo && b.z < zlo) | (a.z > zhi && b.z > zhi);
+      one &= (fabs(s->ky * (b.y - a.y)) * 2.0 < 1) | out;
+    }
     if (one)
       return wet_bits(w, p, f, m) < 0 ? TDS_ENOMEM : clip_runs(w, p, ty, m, s0, s);
   }
