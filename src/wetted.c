@@ -1779,10 +1779,24 @@ static void surface_band(const surface *s, const tds_pt *p, size_t n, double *zl
   *zlo = -e - pad, *zhi = e + pad;
   if (n == 0)
     return;
-  double ymin = p[0].y, ymax = p[0].y;
-  for (size_t j = 1; j < n; j++) {
-    ymin = p[j].y < ymin ? p[j].y : ymin;
-    ymax = p[j].y > ymax ? p[j].y : ymax;
+  double lo4[4], hi4[4]; /* (four running extremes: the chains overlap) */
+  for (int q = 0; q < 4; q++)
+    lo4[q] = hi4[q] = p[0].y;
+  size_t j = 1;
+  for (; j + 4 <= n; j += 4)
+    for (int q = 0; q < 4; q++) {
+      const double y = p[j + (size_t)q].y;
+      lo4[q] = y < lo4[q] ? y : lo4[q];
+      hi4[q] = y > hi4[q] ? y : hi4[q];
+    }
+  for (; j < n; j++) {
+    lo4[0] = p[j].y < lo4[0] ? p[j].y : lo4[0];
+    hi4[0] = p[j].y > hi4[0] ? p[j].y : hi4[0];
+  }
+  double ymin = lo4[0], ymax = hi4[0];
+  for (int q = 1; q < 4; q++) {
+    ymin = lo4[q] < ymin ? lo4[q] : ymin;
+    ymax = hi4[q] > ymax ? hi4[q] : ymax;
   }
   double a = s->phi0 + s->ky * ymin, b = s->phi0 + s->ky * ymax;
   if (a > b) {
@@ -1844,13 +1858,19 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
      * test), or wholly above the band or wholly below it (its samples all
      * dry or all wet, as its ends: they change nothing in the walk below,
      * e.g. a dry deck edge across the section): the runs */
-    int one = 1;
-    for (size_t j = 0; j < m; j++) {
-      const tds_pt a = p[j], b = p[j + 1 < m ? j + 1 : 0];
-      const int out = (a.z < zlo && b.z < zlo) | (a.z > zhi && b.z > zhi);
-      one &= (fabs(s->ky * (b.y - a.y)) * 2.0 < 1) | out;
+    int bad = 0; /* (branch-free, in lanes; the closing edge after) */
+    const double ky = s->ky;
+    for (size_t j = 0; j + 1 < m; j++) {
+      const double ay = p[j].y, az = p[j].z, by = p[j + 1].y, bz = p[j + 1].z;
+      const int out = ((az < zlo) & (bz < zlo)) | ((az > zhi) & (bz > zhi));
+      bad |= !(fabs(ky * (by - ay)) * 2.0 < 1) & !out;
     }
-    if (one)
+    {
+      const tds_pt a = p[m - 1], b = p[0];
+      const int out = ((a.z < zlo) & (b.z < zlo)) | ((a.z > zhi) & (b.z > zhi));
+      bad |= !(fabs(ky * (b.y - a.y)) * 2.0 < 1) & !out;
+    }
+    if (!bad)
       return wet_bits(w, p, f, m) < 0 ? TDS_ENOMEM : clip_runs(w, p, ty, m, s0, s);
   }
   int in = 0; /* inside an open arc */
