@@ -715,12 +715,17 @@ static inline v2d sqrt2(v2d x)
 /* lanes of a where a > b, of b elsewhere (the scalar maximum's rule) */
 static inline v2d max2(v2d a, v2d b)
 {
+#if defined(__SSE2__)
+  return __builtin_ia32_maxpd(a, b); /* (maxpd: a > b ? a : b lane by lane, that rule
+                                      * exactly; one instruction on the chain) */
+#else
   v2l m = a > b, ai, bi;
   memcpy(&ai, &a, sizeof ai);
   memcpy(&bi, &b, sizeof bi);
   ai = (ai & m) | (bi & ~m);
   memcpy(&a, &ai, sizeof a);
   return a;
+#endif
 }
 
 /* ------------------------------------------------------------- the cut */
@@ -2178,8 +2183,13 @@ static size_t clean(tds_wetted_ws *w, tds_pt *p, size_t n, double tol, int close
   for (size_t i = 0; i < n; i++) {
     if (a1 && b2 && i >= 2 && i - 2 < nb && (pass[(i - 2) / 64] >> ((i - 2) % 64) & 1)) {
       size_t r = find_bit(pass, i - 2, n - 2 < nb ? n - 2 : nb, 0) - (i - 2);
-      if (m != i)
-        memmove(p + m, p + i, r * sizeof *p);
+      if (m != i) { /* (m < i: forwards; short runs, common after a drop, without a call) */
+        if (r <= 8)
+          for (size_t k = 0; k < r; k++)
+            p[m + k] = p[i + k];
+        else
+          memmove(p + m, p + i, r * sizeof *p);
+      }
       m += r;
       i += r - 1;
       b2 = 1; /* (a1 = b1 = 1 still) */
