@@ -1402,7 +1402,17 @@ static void groups_reached(const tds_wetted_ws *w, double c, size_t *gfirst, siz
     return;
   const unsigned char *f = memchr(hit, 1, ng);
   *gfirst = (size_t)(f - hit);
-  size_t g = ng;
+  size_t g = ng; /* the last hit: back eight flags (0 or 1 bytes) at a time */
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+  for (; g >= 8; g -= 8) {
+    uint64_t x;
+    memcpy(&x, hit + g - 8, 8);
+    if (x) { /* its highest nonzero byte */
+      *glast = g - 8 + (size_t)(63 - __builtin_clzll(x)) / 8;
+      return;
+    }
+  }
+#endif
   while (!hit[--g])
     ;
   *glast = g;
