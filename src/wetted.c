@@ -95,6 +95,7 @@ struct tds_wetted_ws {
   size_t lwcap;       /* (words) */
   unsigned char *lt; /* type of the segment ending at each loop point */
   size_t ln, lcap;
+  size_t lrot;       /* loop 0 starts at its point lrot (single_loop: not turned in memory) */
   int *ea, *eb;      /* single_loop: the cut edges, + end first, in ring order */
   unsigned char *et; /* and the type of the segment into each */
   tds_pt *rp;        /* and its points in ring order */
@@ -1357,19 +1358,19 @@ static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_
     i0++;
   if (i0 == m0) /* cannot happen: that edge is on the loop */
     return 0;
-  tds_pt *R = w->rp;
-  const unsigned char *T = w->et;
-  size_t n = loop_points(w, c, ec, ra, ng, 1, R, w->et);
-  /* in the walk's order from i0: forward, or backward when flipped (the
-   * segment into a point then being the one that left it) */
-  unsigned char *lt = w->lt;
-  tds_pt *lp = w->lp;
+  /* in the walk's order from i0: forward (the points in ring order, the
+   * loop starting at point i0: lrot, read so by clip_loop), or backward
+   * when flipped (the segment into a point then being the one that left
+   * it: turned here) */
+  size_t n;
   if (!w->flipped) {
-    memcpy(lp, R + i0, (n - i0) * sizeof *lp);
-    memcpy(lp + n - i0, R, i0 * sizeof *lp);
-    memcpy(lt, T + i0, n - i0);
-    memcpy(lt + n - i0, T, i0);
+    n = loop_points(w, c, ec, ra, ng, 1, w->lp, w->lt);
+    w->lrot = i0;
   } else {
+    tds_pt *R = w->rp, *lp = w->lp;
+    const unsigned char *T = w->et;
+    unsigned char *lt = w->lt;
+    n = loop_points(w, c, ec, ra, ng, 1, R, w->et);
     for (size_t i = 0, j = i0; i < n; i++, j = j ? j - 1 : n - 1)
       lp[i] = R[j];
     for (size_t i = 0, j = i0 + 1 == n ? 0 : i0 + 1; i < n; i++, j = j ? j - 1 : n - 1)
@@ -1669,7 +1670,8 @@ static tds_pt edge_point(tds_pt a, tds_pt b, double u)
 }
 
 /* The whole loop p[0 .. m-1] under water: one closed piece. */
-static int closed_piece(tds_wetted_ws *w, const tds_pt *p, const unsigned char *ty, size_t m)
+static int closed_piece(tds_wetted_ws *w, const tds_pt *p, const unsigned char *ty, size_t m,
+                        size_t rot)
 {
   if (arc_open(w, 1) != TDS_OK)
     return TDS_ENOMEM;
@@ -1678,7 +1680,9 @@ static int closed_piece(tds_wetted_ws *w, const tds_pt *p, const unsigned char *
   if (!ok)
     return TDS_ENOMEM;
   arc_rec *r = &w->arcs[w->narc - 1];
-  memcpy(w->ap + w->an, p, m * sizeof *p); /* (the whole loop, as arc_push would) */
+  /* (the whole loop from its start rot, as arc_push would) */
+  memcpy(w->ap + w->an, p + rot, (m - rot) * sizeof *p);
+  memcpy(w->ap + w->an + (m - rot), p, rot * sizeof *p);
   w->an += m;
   unsigned char sg = 0;
   for (size_t j = 0; j < m; j++)
@@ -1840,6 +1844,9 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
   size_t m = w->ls[l + 1] - w->ls[l];
   if (m < 2)
     return TDS_OK;
+  /* the loop starts at its point rot (the points stay in ring order: the
+   * runs below go round from a dry point, which one the start decides) */
+  const size_t rot = l == 0 && w->lrot < m ? w->lrot : 0;
   if (!s->wave) {
     /* calm water: f = z (fval's z - 0) is linear along an edge, one
      * crossing at most: the runs from the first dry point */
@@ -1847,8 +1854,9 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
     if (nwet < 0)
       return TDS_ENOMEM;
     if ((size_t)nwet == m) /* submerged: the whole loop is one closed piece */
-      return closed_piece(w, p, ty, m);
-    return clip_runs(w, p, ty, m, find_bit(w->lww, 0, m, 0), s);
+      return closed_piece(w, p, ty, m, rot);
+    size_t s0 = find_bit(w->lww, rot, m, 0);
+    return clip_runs(w, p, ty, m, s0 < m ? s0 : find_bit(w->lww, 0, rot, 0), s);
   }
   /* Under the wave the surface at these points lies in [zlo, zhi]
    * (surface_band): a point deeper than zhi is wet and one higher than zlo
@@ -1865,8 +1873,8 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
     f[j] = z > zhi ? z - zhi : z < zlo ? z - zlo : fval(s, p[j]);
     if (f[j] > 0)
       nwet++;
-    else if (s0 == m)
-      s0 = j;
+    else if (s0 == m || (s0 < rot && j >= rot))
+      s0 = j; /* (the first dry point from the start rot round) */
   }
   if (nwet < m && !w->opts.plain_clip) {
     /* every edge one sample (under half a radian of wave phase: edge_samples'
@@ -1897,7 +1905,8 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
     e0 = s0 == 0 ? m - 1 : s0 - 1; /* the sample ending edge s0-1 = vertex s0 */
     k0 = (size_t)edge_samples(s, p[e0], p[s0]);
   } else {
-    for (size_t e = 0; e < m && e0 == m; e++) {
+    for (size_t eo = 0; eo < m && e0 == m; eo++) {
+      const size_t e = eo < m - rot ? rot + eo : rot + eo - m; /* (from the start rot) */
       size_t e1 = e + 1 == m ? 0 : e + 1;
       int ns = edge_samples(s, p[e], p[e1]);
       for (int k = 1; k < ns; k++) {
@@ -1909,7 +1918,7 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
       }
     }
     if (e0 == m) /* submerged: the whole loop is one closed piece */
-      return closed_piece(w, p, ty, m);
+      return closed_piece(w, p, ty, m, rot);
   }
   size_t e = e0, e1 = e + 1 == m ? 0 : e + 1;
   int ns = edge_samples(s, p[e], p[e1]);
@@ -2417,6 +2426,7 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
   surface s;
   surface_at(&s, wave, x1, t);
   unsigned flags = s.wave ? TDS_SEC_WAVE : 0;
+  w->lrot = 0; /* (single_loop's loop may start elsewhere) */
   memset(info, 0, sizeof *info);
   info->x1 = x1;
   out->x = x1 + w->lcg;
