@@ -842,6 +842,7 @@ static void new_attitude(tds_wetted_ws *w, const double xi[6])
 /* Exit edge j of a triangle from its side bits s0 | s1 << 1 | s2 << 2: the
  * edge v_j -> v_j+1 that goes from + to - (exactly one when cut). */
 static const signed char exit_edge[8] = {-1, 0, 1, 1, 2, 0, 2, -1};
+#define EXIT_EDGE_BITS (3u | 0u << 2 | 1u << 4 | 1u << 6 | 2u << 8 | 0u << 10 | 2u << 12 | 3u << 14)
 
 static unsigned tri_code(const tds_wetted_ws *w, int t)
 {
@@ -890,8 +891,11 @@ static int walk(tds_wetted_ws *w, int t0, double c)
     const int *rc = &wr[8 * t];
     for (int q = 4; q < 7; q++) /* the next record is one of these (one is the last) */
       __builtin_prefetch(&wr[8 * rc[q]]);
-    int j = exit_edge[(unsigned)sd[rc[0]] | (unsigned)sd[rc[1]] << 1 | (unsigned)sd[rc[2]] << 2];
-    if (j < 0) /* cannot happen on a closed oriented mesh */
+    /* exit_edge[code] from a packed constant (2 bits a code, 3 for -1):
+     * shifts on the chain instead of a load */
+    const unsigned code = (unsigned)sd[rc[0]] | (unsigned)sd[rc[1]] << 1 | (unsigned)sd[rc[2]] << 2;
+    const int j = (int)(EXIT_EDGE_BITS >> (2 * code) & 3u);
+    if (j == 3) /* cannot happen on a closed oriented mesh */
       break;
     if (ln >= cap) { /* (room for the loop's points and its edges) */
       w->ln = ln;
