@@ -823,12 +823,14 @@ static void new_attitude(tds_wetted_ws *w, const double xi[6])
     size_t nr = w->nring;
     for (size_t r = 0; r < nr; r++)
       box_range(w->N, &w->rbox[6 * r], w->scale, &w->rlo[r], &w->rhi[r]);
+    /* (a < b ? a : b, not libm's fmin call: the same for these finite,
+     * padded values, and the tests compare them with < and <= only) */
     w->pmin[0] = w->rlo[0];
     for (size_t r = 1; r < nr; r++)
-      w->pmin[r] = fmin(w->pmin[r - 1], w->rlo[r]);
+      w->pmin[r] = w->rlo[r] < w->pmin[r - 1] ? w->rlo[r] : w->pmin[r - 1];
     w->smax[nr - 1] = w->rhi[nr - 1];
     for (size_t r = nr - 1; r-- > 0;)
-      w->smax[r] = fmax(w->smax[r + 1], w->rhi[r]);
+      w->smax[r] = w->rhi[r] > w->smax[r + 1] ? w->rhi[r] : w->smax[r + 1];
     for (int k = 0; k < 2; k++) {
       const double *x = &w->xyz[3 * (nr * w->ng + (size_t)k)];
       w->dcap[k] = w->N[0] * x[0] + w->N[1] * x[1] + w->N[2] * x[2];
@@ -2575,7 +2577,8 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
         zm[q] = src[i4 + q].z < zm[q] ? src[i4 + q].z : zm[q];
     for (; i4 < n; i4++)
       zm[0] = src[i4].z < zm[0] ? src[i4].z : zm[0];
-    const double zmin = fmin(fmin(zm[0], zm[1]), fmin(zm[2], zm[3]));
+    const double z01 = zm[1] < zm[0] ? zm[1] : zm[0], z23 = zm[3] < zm[2] ? zm[3] : zm[2];
+    const double zmin = z23 < z01 ? z23 : z01;
     size_t top = 0;
     while (!(src[top].z == zmin))
       top++;
