@@ -605,8 +605,8 @@ void tds_meshclip_banded(const tds_meshclip_bands *b, const double *xyz, size_t 
   const int half = b->mirror && n1 == 0 &&
                    (!pl->eu || (pl->eu[1] == 0 && pl->ev[0] == 0 && pl->ev[2] == 0 && pl->o[1] == 0));
   const size_t ng = b->ng, nw = ng / 2, nrv = b->nring * ng;
-  /* Vertex sides (the flags only on interior rings: banded_cut finds the
-   * depths of the quads it clips).  With the cones, ring half by ring half:
+  /* Vertex sides (the flags only on interior rings: cut_flush forms the
+   * depths of the triangles it clips).  With the cones, ring half by ring half:
    * by bisection where the depth is strictly monotone along the half, else
    * every vertex, and with the mirror half the starboard half copies the
    * port half.  Without them (the default) one vector pass below. */
@@ -656,8 +656,8 @@ void tds_meshclip_banded(const tds_meshclip_bands *b, const double *xyz, size_t 
         r->nbisect++;
         continue;
       }
-      /* interior rings: the flags only (banded_cut finds the depths of the
-       * quads it clips); the end rings' depths serve the caps too */
+      /* interior rings: the flags only (cut_flush forms the depths of the
+       * triangles it clips); the end rings' depths serve the caps too */
       const int end = ri == 0 || ri + 1 == b->nring;
       depths(b, k0, len, n0, n1, n2, c, end ? dist : NULL, wf);
       if (half) /* vertex r0 + ng - 1 - k mirrors k */

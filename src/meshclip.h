@@ -80,8 +80,8 @@ int tds_meshclip_mirrored(const double *xyz, const int *tri, size_t nring, size_
  * cone under half a turn (checked once) have, for planes whose normal's
  * (y, z) part lies strictly on one side of that cone, a depth strictly
  * monotone along k: their waterline is then bisected (a few depths
- * instead of one per vertex) and only the clipped quads' depths are
- * formed.  The flags are those of the vertex-by-vertex pass (the depths
+ * instead of one per vertex; the clipped triangles' depths are formed
+ * where they are clipped).  The flags are those of the vertex-by-vertex pass (the depths
  * differ by more than their rounding), so the results are the same bit
  * for bit.  Off by default: the vertex-by-vertex pass runs in vectors
  * along per-coordinate copies of the ring vertices (flags only, the
