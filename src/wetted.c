@@ -81,6 +81,10 @@ struct tds_wetted_ws {
   int mirror;           /* ring vertex (r, ng-1-k) is the mirror image (y -> -y) of (r, k),
                          * the quads' diagonals mirrored too */
   int sym_att;          /* the current attitude keeps that symmetry (see mirror_arc) */
+  int fore_cap;         /* the fore cap is the fan (C, k+1, k), C = vertex nring ng, at
+                         * triangles 2 (nring-1) ng + 2k, oriented as the bands (cap_loop) */
+  int aft_cap;          /* the aft cap the fan (C', last+k, last+k+1), C' = nring ng + 1,
+                         * last = (nring-1) ng, at triangles 2 (nring-1) ng + 2k + 1 */
   /* per attitude */
   tds_frame f;
   double N[3];
@@ -497,6 +501,23 @@ int tds_wetted_ws_create(const tds_wetted_geom *g, tds_wetted_ws **out, tds_erro
      * exactly (the hull room builds the port half as the starboard one's
      * image) */
     w->mirror = tds_meshclip_mirrored(m->xyz, m->tri, nr, ngv);
+    /* the fore cap's fan (the hull room's layout), for cap_loop */
+    const size_t nbt = 2 * (nr - 1) * ngv;
+    int fc = !fl && m->ntri >= nbt + 2 * ngv && m->nvert == nr * ngv + 2;
+    for (size_t k = 0; fc && k < ngv; k++) {
+      const int *t3 = &m->tri[3 * (nbt + 2 * k)];
+      fc = t3[0] == (int)(nr * ngv) && t3[1] == (int)((k + 1) % ngv) && t3[2] == (int)k &&
+           m->tri_ring[nbt + 2 * k] == -1;
+    }
+    w->fore_cap = fc;
+    int ac = fc;
+    for (size_t k = 0; ac && k < ngv; k++) {
+      const int *t3 = &m->tri[3 * (nbt + 2 * k + 1)];
+      const size_t last = (nr - 1) * ngv;
+      ac = t3[0] == (int)(nr * ngv + 1) && t3[1] == (int)(last + k) &&
+           t3[2] == (int)(last + (k + 1) % ngv) && m->tri_ring[nbt + 2 * k + 1] == -2;
+    }
+    w->aft_cap = ac;
   }
 
   double xlo = INFINITY, xhi = -INFINITY, ext = 0;
@@ -1528,6 +1549,325 @@ static long ring_through(const tds_wetted_ws *w, double c, int tie)
   return band >= 0 ? ring_in_plane(w, band, c) : -1;
 }
 
+/* For the cap routes: when along every column the sides fall at most once
+ * over rings r0 .. r1, each column's last + ring less one into *ec
+ * (w->ecol: r0 - 1 for a column - at ring r0, r1 for one + throughout):
+ * 1; 0 when a - lies above a +; -1 out of memory. */
+static int column_crossings(tds_wetted_ws *w, size_t r0, size_t r1, int **ec)
+{
+  const size_t ng = w->ng;
+  const unsigned char *sd = w->side;
+  for (size_t r = r0; r < r1; r++) {
+    const unsigned char *s0 = sd + r * ng, *s1 = s0 + ng;
+    for (size_t k = 0; k < ng; k++)
+      if (s0[k] < s1[k])
+        return 0;
+  }
+  int ok = 1;
+  GROW(w->ecol, w->ecolcap, ng, ok);
+  if (!ok)
+    return -1;
+  int *e = w->ecol;
+  for (size_t k = 0; k < ng; k++)
+    e[k] = (int)r0 - 1;
+  for (size_t r = r0; r <= r1; r++)
+    for (size_t k = 0; k < ng; k++)
+      e[k] += sd[r * ng + k];
+  *ec = e;
+  return 1;
+}
+
+/* The cuts of quad column k from column k's crossing in band e to column
+ * k+1's in band f, after the crossing itself (column_edges' list less its
+ * first; one band: its diagonal alone), into ea/eb/T (ty: the first
+ * band's types); their count, or -1 past column_edges' scratch here. */
+static long band_to_band(const tds_wetted_ws *w, const unsigned char *ty, size_t k, int e, int f,
+                         int *ea, int *eb, unsigned char *T)
+{
+  const size_t ng = w->ng, q1 = k + 1 < ng ? k + 1 : 0;
+  const int dg = w->diag[k];
+  if (e == f) {
+    ea[0] = (int)((size_t)e * ng + (dg ? q1 : k)), eb[0] = (int)((size_t)(e + 1) * ng + (dg ? k : q1));
+    T[0] = ty[2 * k];
+    return 1;
+  }
+  if ((e > f ? e - f : f - e) + 2 > 30)
+    return -1; /* (2 cuts a band, and the crossing, in 64) */
+  int ta[64], tb[64];
+  unsigned char tt[64];
+  const size_t m = column_edges(w->side, w->diag, ty, ng, k, (size_t)e, (size_t)f, ta, tb, tt);
+  for (size_t i = 1; i < m; i++)
+    ea[i - 1] = ta[i], eb[i - 1] = tb[i], T[i - 1] = tt[i];
+  return (long)m - 1;
+}
+
+/* cap_loop's and aft_cap_loop's edge pa-pb, + end first, its segment type tt */
+#define EDGE(pa, pb, tt)                                                                          \
+  do {                                                                                            \
+    const int plus_ = sd[pa];                                                                     \
+    ea[n] = (int)(plus_ ? (pa) : (pb)), eb[n] = (int)(plus_ ? (pb) : (pa)), T[n++] = (tt);        \
+  } while (0)
+
+/* The loop of n cut edges ea/eb (+ end first) and types lt, in ring order,
+ * as the walk gives it: started at the exit edge of the first cut triangle
+ * of the first candidate group (cut_loops' search), the points made in
+ * vector lanes (cut_point's arithmetic).  1, or 0 when that edge is not
+ * on the list (cannot happen: the walk's loop). */
+static int layout_loop_start(tds_wetted_ws *w, double c, size_t n, int *shortcut)
+{
+  const size_t g = (size_t)w->cand[0];
+  for (size_t qq = w->gt0[g]; qq < w->gt0[g + 1]; qq++) {
+    const int t = w->gt[qq];
+    const unsigned code = tri_code(w, t);
+    if (code == 0 || code == 7)
+      continue;
+    const int je = exit_edge[code], A = w->tri[3 * t + je], B = w->tri[3 * t + (je == 2 ? 0 : je + 1)];
+    size_t i0 = 0;
+    while (i0 < n && !(w->ea[i0] == A && w->eb[i0] == B))
+      i0++;
+    if (i0 == n)
+      return 0;
+    cut_points(w, c, w->ea, w->eb, n, w->lp);
+    w->lrot = i0;
+    w->ln = n;
+    w->nl = 1;
+    w->ls[0] = 0;
+    w->ls[1] = n;
+    *shortcut = 5;
+    return 1;
+  }
+  return 0;
+}
+
+/* The one loop of a plane that crosses the fore cap and the bands behind
+ * it (the forward end section; *shortcut = 5), from the ring layout as
+ * single_loop: the same points in the same order as the walk from the
+ * first cut cap triangle.  With the cap's centre C on the + side and the
+ * sides falling at most once along every column from ring 0 aft, each
+ * column crosses in a band or, wholly - (its ring-0 vertex -), on its
+ * spoke C-k; between two columns the cut passes the bands' diagonals and
+ * ring edges up to ring 0, the ring-0 edge and the cap (or the reverse),
+ * as column_edges between bands.  The + part (C, and each column down to
+ * its crossing) and the - part are each connected, so their boundary is
+ * one loop.  Returns 1, -1 out of memory, 0 to fall back to the walk. */
+static int cap_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_t glast, size_t nbox,
+                    int *shortcut)
+{
+  const size_t ng = w->ng, nr = w->nring, rb = glast, C = nr * ng, nbt = 2 * (nr - 1) * ng;
+  if (!w->bands || !w->fore_cap || w->opts.walk_only || !(w->N[0] > 0) || gfirst != 0 ||
+      glast < 1 || glast + 1 >= nr || nbox != glast + 1)
+    return 0;
+  double lo = c - w->eps, hi = c + w->eps;
+#define ALLMINUS(d) (tie ? (d) < lo : (d) <= hi)
+  if (!ALLMINUS(w->dcap[1]) || !ALLMINUS(w->smax[rb + 1]))
+    return 0;
+#undef ALLMINUS
+  const unsigned char *sd = w->side;
+  if (!sd[C])
+    return 0;
+  int *ec; /* the band where column k crosses, -1 on its spoke */
+  const int got = column_crossings(w, 0, rb, &ec);
+  if (got <= 0)
+    return got;
+  int ncap = 0, bad = 0;
+  for (size_t k = 0; k < ng; k++) {
+    const int e = ec[k];
+    ncap += e < 0;
+    bad |= e >= (int)rb; /* (its crossing behind the rings classified) */
+  }
+  if (bad || !ncap)
+    return 0;
+  size_t need = ng * (2 * rb + 4) + 4;
+  if (edges_reserve(w, need) != TDS_OK)
+    return -1;
+  int *ea = w->ea, *eb = w->eb;
+  unsigned char *T = w->lt;
+  const unsigned char *ty = w->ttype, *diag = w->diag;
+  size_t n = 0;
+  for (size_t k = 0; k < ng; k++) {
+    const size_t q = k, q1 = k + 1 < ng ? k + 1 : 0;
+    const int e = ec[k], f = ec[q1];
+    const unsigned char u = ty[2 * q], ucap = ty[nbt + 2 * q];
+    const int dg = diag[q];
+    /* column k's crossing: the segment into it lies in quad column k-1 */
+    if (e >= 0) {
+      ea[n] = (int)((size_t)e * ng + k), eb[n] = (int)((size_t)(e + 1) * ng + k);
+      T[n++] = ty[2 * (k == 0 ? ng - 1 : k - 1)];
+    } else {
+      ea[n] = (int)C, eb[n] = (int)k;
+      T[n++] = ty[nbt + 2 * (k == 0 ? ng - 1 : k - 1)];
+    }
+    if (e < 0 && f < 0)
+      continue; /* cap triangle q: spoke k to spoke k+1 */
+    if (e < 0) { /* up out of the cap: the ring-0 edge, then down to band f */
+      EDGE(q1, q, ucap);
+      for (size_t r = 0;; r++) {
+        size_t pa = r * ng + (dg ? q1 : q), pb = (r + 1) * ng + (dg ? q : q1);
+        if (sd[pa] != sd[pb])
+          EDGE(pa, pb, u);
+        if ((int)r == f)
+          break;
+        EDGE((r + 1) * ng + q, (r + 1) * ng + q1, u);
+      }
+      continue;
+    }
+    if (f < 0) { /* up from band e to ring 0, its edge into the cap */
+      for (size_t r = (size_t)e;; r--) {
+        size_t pa = r * ng + (dg ? q1 : q), pb = (r + 1) * ng + (dg ? q : q1);
+        if (sd[pa] != sd[pb])
+          EDGE(pa, pb, u);
+        EDGE(r * ng + q, r * ng + q1, u);
+        if (r == 0)
+          break;
+      }
+      continue;
+    }
+    const long m = band_to_band(w, ty, k, e, f, ea + n, eb + n, T + n);
+    if (m < 0)
+      return 0;
+    n += (size_t)m;
+  }
+  return layout_loop_start(w, c, n, shortcut);
+}
+
+/* cap_loop for the aft end section: the plane crosses the bands ahead of
+ * the aft cap and the cap (its centre C' on the - side); a column whose
+ * ring vertices are + down to the last ring crosses on its spoke
+ * (last+k)-C', the others in a band.  The walk starts in the first
+ * candidate group (classify's order: a band before the cap). */
+static int aft_cap_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_t glast,
+                        size_t nbox, int *shortcut)
+{
+  const size_t ng = w->ng, nr = w->nring, Ca = nr * ng + 1, nbt = 2 * (nr - 1) * ng;
+  if (!w->bands || !w->aft_cap || w->opts.walk_only || !(w->N[0] > 0) || glast != nr ||
+      gfirst < 1 || nbox != glast - gfirst + 1)
+    return 0;
+  const size_t ra = gfirst - 1, last = (nr - 1) * ng, vcap = nr - 1; /* (the cap's band) */
+  double lo = c - w->eps, hi = c + w->eps;
+#define ALLPLUS(d) ((d) > hi || (tie && (d) >= lo))
+  if (!ALLPLUS(w->dcap[0]) || (ra > 0 && !ALLPLUS(w->pmin[ra - 1])))
+    return 0;
+#undef ALLPLUS
+  const unsigned char *sd = w->side;
+  int *ec; /* the band where column k crosses, nr-1 on its spoke */
+  const int got = column_crossings(w, ra, nr - 1, &ec);
+  if (got <= 0)
+    return got;
+  int ncap = 0, bad = 0;
+  for (size_t k = 0; k < ng; k++) {
+    const int e = ec[k];
+    ncap += e == (int)vcap;
+    bad |= e < (int)ra; /* (its crossing ahead of the rings classified) */
+  }
+  if (bad || !ncap || (sd[Ca] && ncap == (int)ng))
+    return 0;
+  size_t need = ng * (2 * (nr - ra) + 4) + 4;
+  if (edges_reserve(w, need) != TDS_OK)
+    return -1;
+  int *ea = w->ea, *eb = w->eb;
+  unsigned char *T = w->lt;
+  const unsigned char *ty = w->ttype, *diag = w->diag;
+  size_t n = 0;
+  if (sd[Ca]) {
+    /* The cap's centre +: the columns - at the last ring (one run a ..
+     * a+len-1, cyclic) cross in bands, and the loop comes back along their
+     * spokes: their crossings in ring order, down quad column a+len-1 to
+     * the last ring's edge into the cap, the spokes back to a, the last
+     * ring's edge out of the cap before a, up quad column a-1. */
+    size_t a = ng;
+    for (size_t k = 0; k < ng; k++)
+      if (ec[k] < (int)vcap && ec[(k + ng - 1) % ng] == (int)vcap) {
+        if (a != ng)
+          return 0; /* (two runs: two loops) */
+        a = k;
+      }
+    if (a == ng)
+      return 0;
+    size_t len = 0;
+    while (ec[(a + len) % ng] < (int)vcap)
+      len++;
+    for (size_t i = 0; i < len; i++) {
+      const size_t k = (a + i) % ng, q1 = k + 1 < ng ? k + 1 : 0;
+      ea[n] = (int)((size_t)ec[k] * ng + k), eb[n] = (int)((size_t)(ec[k] + 1) * ng + k);
+      T[n++] = ty[2 * (ra * ng + (k == 0 ? ng - 1 : k - 1))];
+      const unsigned char u = ty[2 * (ra * ng + k)];
+      const int dg = diag[k];
+      if (i + 1 < len) {
+        const long m = band_to_band(w, &ty[2 * (ra * ng)], k, ec[k], ec[q1], ea + n, eb + n, T + n);
+        if (m < 0)
+          return 0;
+        n += (size_t)m;
+        continue;
+      }
+      for (size_t r = (size_t)ec[k]; r + 1 < nr; r++) { /* down to the last ring's edge */
+        size_t pa = r * ng + (dg ? q1 : k), pb = (r + 1) * ng + (dg ? k : q1);
+        if (sd[pa] != sd[pb])
+          EDGE(pa, pb, u);
+        EDGE((r + 1) * ng + k, (r + 1) * ng + q1, u);
+      }
+    }
+    for (size_t i = len; i-- > 0;) { /* the spokes back, each from cap triangle k */
+      const size_t k = (a + i) % ng;
+      ea[n] = (int)Ca, eb[n] = (int)(last + k), T[n++] = ty[nbt + 2 * k + 1];
+    }
+    const size_t ap = (a + ng - 1) % ng; /* quad column a-1: out of the cap, up to column a */
+    const unsigned char u = ty[2 * (ra * ng + ap)];
+    const int dg = diag[ap];
+    EDGE(last + ap, last + a, ty[nbt + 2 * ap + 1]);
+    for (size_t r = nr - 2;; r--) {
+      size_t pa = r * ng + (dg ? a : ap), pb = (r + 1) * ng + (dg ? ap : a);
+      if (sd[pa] != sd[pb])
+        EDGE(pa, pb, u);
+      if ((int)r == ec[a])
+        break;
+      EDGE(r * ng + ap, r * ng + a, u);
+    }
+  }
+  for (size_t k = 0; k < ng && !sd[Ca]; k++) {
+    const size_t q = k, q1 = k + 1 < ng ? k + 1 : 0;
+    const int e = ec[k], f = ec[q1];
+    const unsigned char u = ty[2 * (ra * ng + q)], ucap = ty[nbt + 2 * q + 1];
+    const int dg = diag[q];
+    if (e < (int)vcap) { /* column k's crossing: the segment into it in quad column k-1 */
+      ea[n] = (int)((size_t)e * ng + k), eb[n] = (int)((size_t)(e + 1) * ng + k);
+      T[n++] = ty[2 * (ra * ng + (k == 0 ? ng - 1 : k - 1))];
+    } else {
+      ea[n] = (int)(last + k), eb[n] = (int)Ca;
+      T[n++] = ty[nbt + 2 * (k == 0 ? ng - 1 : k - 1) + 1];
+    }
+    if (e == (int)vcap && f == (int)vcap)
+      continue; /* cap triangle q: spoke k to spoke k+1 */
+    if (e == (int)vcap) { /* out of the cap by the last ring's edge, then up to band f */
+      EDGE(last + q, last + q1, ucap);
+      for (size_t r = nr - 2;; r--) {
+        size_t pa = r * ng + (dg ? q1 : q), pb = (r + 1) * ng + (dg ? q : q1);
+        if (sd[pa] != sd[pb])
+          EDGE(pa, pb, u);
+        if ((int)r == f)
+          break;
+        EDGE(r * ng + q, r * ng + q1, u);
+      }
+      continue;
+    }
+    if (f == (int)vcap) { /* down from band e to the last ring, its edge into the cap */
+      for (size_t r = (size_t)e; r + 1 < nr; r++) {
+        size_t pa = r * ng + (dg ? q1 : q), pb = (r + 1) * ng + (dg ? q : q1);
+        if (sd[pa] != sd[pb])
+          EDGE(pa, pb, u);
+        EDGE((r + 1) * ng + q, (r + 1) * ng + q1, u);
+      }
+      continue;
+    }
+    const long m = band_to_band(w, &ty[2 * (ra * ng)], k, e, f, ea + n, eb + n, T + n);
+    if (m < 0)
+      return 0;
+    n += (size_t)m;
+  }
+  return layout_loop_start(w, c, n, shortcut);
+}
+
+#undef EDGE
+
 static int cut_loops(tds_wetted_ws *w, double c, int tie, double zdry, int *shortcut)
 {
   *shortcut = 0;
@@ -1552,6 +1892,9 @@ static int cut_loops(tds_wetted_ws *w, double c, int tie, double zdry, int *shor
   }
   size_t gfirst, glast, nbox, nc = classify(w, c, tie, &gfirst, &glast, &nbox);
   int one = nc ? single_loop(w, c, tie, gfirst, glast, nbox, zdry, shortcut) : 0;
+  if (!one && nc)
+    one = gfirst == 0 ? cap_loop(w, c, tie, gfirst, glast, nbox, shortcut)
+                      : aft_cap_loop(w, c, tie, gfirst, glast, nbox, shortcut);
   if (one)
     return one > 0 ? TDS_OK : TDS_ENOMEM;
   for (size_t k = 0; k < nc; k++) {

@@ -176,7 +176,9 @@ typedef struct {
                             * symmetric attitude in calm water: the port half cut and
                             * clipped, the starboard half its mirror image), 4 the plane
                             * through a mesh ring (heel alone keeps the planes on the section
-                            * rings: the ring itself is the loop), 0 general search */
+                            * rings: the ring itself is the loop), 5 the end section's one loop
+                            * through an end cap and the bands next to it, from the ring layout,
+                            * 0 general search */
 } tds_wetted_info;
 
 /* Workspace for hull h (borrowed: h must outlive it); NULL if out of memory

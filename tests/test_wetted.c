@@ -1492,6 +1492,35 @@ static void test_single(const char *path)
   route_pair_close(&rp);
 }
 
+/* The end sections' route through a cap (shortcut 5: the loop across the
+ * fore cap or the aft cap and the bands next to it, from the ring layout)
+ * against the general walk, bit for bit, over roll -40..40, pitch
+ * -12..12, yaw -24..24 with heave, in calm water and under a wave. */
+static void test_cap(const char *path)
+{
+  route_pair rp;
+  if (!route_pair_open(path, "wetted-cap-000", &rp))
+    return;
+  tds_error e;
+  tds_wave wv;
+  tds_wave_init(&wv, rp.L / 40, sqrt(9.81 * 2 * TDS_PI / rp.L), 0.75 * TDS_PI, 0.4, 9.81, &e);
+  int taken = 0, same = 1, n = 0;
+  for (int r = -40; r <= 40; r += 10)
+    for (int p = -12; p <= 12; p += 3)
+      for (int y = -24; y <= 24; y += 8) {
+        double xi[6];
+        deg(xi, 0, 0.002 * rp.L * (n % 3 - 1), 0.15 * rp.T * (n % 5 - 2), r, p, y);
+        route_same(rp.w, rp.w2, xi, n % 4 == 0 ? &wv : NULL, 0.11 * n, 5, &taken, &same);
+        n++;
+      }
+  char id[64];
+  snprintf(id, sizeof id, "wetted-cap-%s", hull_tag(path));
+  check_true(id, same && taken > 200,
+             "%s: the end sections' route through a cap (%d sections of %d attitudes, calm and "
+             "wave) = general walk bit for bit", path, taken, n);
+  route_pair_close(&rp);
+}
+
 /* Two section arrays equal bit for bit (points, flags). */
 static int same_sections(const tds_section *a, const tds_section *b, size_t n)
 {
@@ -1717,6 +1746,9 @@ int main(void)
   test_single("hulls/box.hull");
   test_single("hulls/wigley.hull");
   test_single("hulls/series60.hull");
+  test_cap("hulls/box.hull");
+  test_cap("hulls/wigley.hull");
+  test_cap("hulls/series60.hull");
   test_plain_clip("hulls/box.hull");
   test_plain_clip("hulls/wigley.hull");
   test_plain_clip("hulls/series60.hull");
