@@ -203,22 +203,17 @@ static void cut_flush(cut_chunk *ch, const double *p0, const tds_meshclip_plane 
     lw[5][j] = (u0 * v1 + 2 * u0 * v0 + 2 * u1 * v1 + u1 * v0) * cr / 24;
   }
   /* (the eleven running sums in one loop: their chains overlap) */
-  if (lid) {
-    for (size_t j = 0; j < n; j++) {
-      r->volume += vv[j];
-      r->mom[0] += mm[0][j], r->mom[1] += mm[1][j], r->mom[2] += mm[2][j];
-      r->wetted_area += aa[j];
+  for (size_t j = 0; j < n; j++) {
+    r->volume += vv[j];
+    r->mom[0] += mm[0][j], r->mom[1] += mm[1][j], r->mom[2] += mm[2][j];
+    r->wetted_area += aa[j];
+    if (lid) {
       r->wpa += lw[0][j], r->wu += lw[1][j], r->wv += lw[2][j];
       r->wuu += lw[3][j], r->wvv += lw[4][j], r->wuv += lw[5][j];
     }
-    r->ncut += n;
-  } else {
-    for (size_t j = 0; j < n; j++) {
-      r->volume += vv[j];
-      r->mom[0] += mm[0][j], r->mom[1] += mm[1][j], r->mom[2] += mm[2][j];
-      r->wetted_area += aa[j];
-    }
   }
+  if (lid)
+    r->ncut += n;
   ch->n = 0;
 }
 
@@ -518,7 +513,6 @@ typedef struct {
   const double *xyz;
   const int *tri;
   const double *pre;
-  double *dist;
   const double *p0;
   const tds_meshclip_plane *pl;
   wetsum *f;
@@ -677,12 +671,12 @@ void tds_meshclip_banded(const tds_meshclip_bands *b, const double *xyz, size_t 
   wetsum f = {0, 0, 0, 0, 0};
   cut_chunk chunk;
   chunk.n = 0;
-  banded_ctx cx = {b, xyz, tri, pre, dist, p0, pl, &f, r, &chunk};
+  banded_ctx cx = {b, xyz, tri, pre, p0, pl, &f, r, &chunk};
   if (half) {
     wetsum fh = {0, 0, 0, 0, 0};
     tds_meshclip_result rh;
     memset(&rh, 0, sizeof rh);
-    banded_ctx ch = {b, xyz, tri, pre, dist, p0, pl, &fh, &rh, &chunk};
+    banded_ctx ch = {b, xyz, tri, pre, p0, pl, &fh, &rh, &chunk};
     tds_meshclip_scan_cols(wf, b->nring, ng, 0, nw - 1, &ch, banded_wet, banded_cut);
     cut_flush(&chunk, p0, pl, &rh);
     add_twice(&fh, &rh, &f, r);

@@ -904,13 +904,12 @@ static int walk(tds_wetted_ws *w, int t0, double c)
   size_t steps = 0, ln = w->ln, cap = w->lcap < w->ecap ? w->lcap : w->ecap;
   const size_t l0 = ln, maxs = w->ntri;
   const unsigned char *sd = w->side;
-  const int *wr = w->wrec;
-  int *wv = w->wrec;
+  int *wr = w->wrec;
   const unsigned stamp = w->tstamp;
   int *ea = w->ea, *eb = w->eb;
   unsigned char *lt = w->lt;
   do {
-    wv[8 * t + 7] = (int)stamp; /* (in the record's line: a store that hits) */
+    wr[8 * t + 7] = (int)stamp; /* (in the record's line: a store that hits) */
     const int *rc = &wr[8 * t];
     for (int q = 4; q < 7; q++) /* the next record is one of these (one is the last) */
       __builtin_prefetch(&wr[8 * rc[q]]);
@@ -1601,6 +1600,34 @@ static long band_to_band(const tds_wetted_ws *w, const unsigned char *ty, size_t
   return (long)m - 1;
 }
 
+/* The cuts in quad column q (columns q and q1, diagonal type dg) over bands
+ * r0, r0 + dir, ..., r1 (dir +1 aft, -1 forward): each band's diagonal
+ * where its ends differ, then the ring edge into the next band, after band
+ * r1 too when edge_after (into a cap); + ends first, segment type u.
+ * Appended at ea/eb/T + *n. */
+static void quad_cuts(const unsigned char *sd, size_t ng, size_t q, size_t q1, int dg, long r0,
+                      long r1, int dir, int edge_after, unsigned char u, int *ea, int *eb,
+                      unsigned char *T, size_t *n)
+{
+  size_t m = *n;
+  for (long r = r0;; r += dir) {
+    size_t pa = (size_t)r * ng + (dg ? q1 : q), pb = (size_t)(r + 1) * ng + (dg ? q : q1);
+    if (sd[pa] != sd[pb]) {
+      const int plus = sd[pa];
+      ea[m] = (int)(plus ? pa : pb), eb[m] = (int)(plus ? pb : pa), T[m++] = u;
+    }
+    if (r == r1 && !edge_after)
+      break;
+    const size_t rr = (size_t)(dir > 0 ? r + 1 : r); /* the ring into the next band */
+    pa = rr * ng + q, pb = rr * ng + q1;
+    const int plus = sd[pa];
+    ea[m] = (int)(plus ? pa : pb), eb[m] = (int)(plus ? pb : pa), T[m++] = u;
+    if (r == r1)
+      break;
+  }
+  *n = m;
+}
+
 /* cap_loop's and aft_cap_loop's edge pa-pb, + end first, its segment type tt */
 #define EDGE(pa, pb, tt)                                                                          \
   do {                                                                                            \
@@ -1701,25 +1728,11 @@ static int cap_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_t g
       continue; /* cap triangle q: spoke k to spoke k+1 */
     if (e < 0) { /* up out of the cap: the ring-0 edge, then down to band f */
       EDGE(q1, q, ucap);
-      for (size_t r = 0;; r++) {
-        size_t pa = r * ng + (dg ? q1 : q), pb = (r + 1) * ng + (dg ? q : q1);
-        if (sd[pa] != sd[pb])
-          EDGE(pa, pb, u);
-        if ((int)r == f)
-          break;
-        EDGE((r + 1) * ng + q, (r + 1) * ng + q1, u);
-      }
+      quad_cuts(sd, ng, q, q1, dg, 0, f, +1, 0, u, ea, eb, T, &n);
       continue;
     }
     if (f < 0) { /* up from band e to ring 0, its edge into the cap */
-      for (size_t r = (size_t)e;; r--) {
-        size_t pa = r * ng + (dg ? q1 : q), pb = (r + 1) * ng + (dg ? q : q1);
-        if (sd[pa] != sd[pb])
-          EDGE(pa, pb, u);
-        EDGE(r * ng + q, r * ng + q1, u);
-        if (r == 0)
-          break;
-      }
+      quad_cuts(sd, ng, q, q1, dg, e, 0, -1, 1, u, ea, eb, T, &n);
       continue;
     }
     const long m = band_to_band(w, ty, k, e, f, ea + n, eb + n, T + n);
@@ -1799,12 +1812,8 @@ static int aft_cap_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size
         n += (size_t)m;
         continue;
       }
-      for (size_t r = (size_t)ec[k]; r + 1 < nr; r++) { /* down to the last ring's edge */
-        size_t pa = r * ng + (dg ? q1 : k), pb = (r + 1) * ng + (dg ? k : q1);
-        if (sd[pa] != sd[pb])
-          EDGE(pa, pb, u);
-        EDGE((r + 1) * ng + k, (r + 1) * ng + q1, u);
-      }
+      /* down to the last ring's edge */
+      quad_cuts(sd, ng, k, q1, dg, ec[k], (long)nr - 2, +1, 1, u, ea, eb, T, &n);
     }
     for (size_t i = len; i-- > 0;) { /* the spokes back, each from cap triangle k */
       const size_t k = (a + i) % ng;
@@ -1814,14 +1823,7 @@ static int aft_cap_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size
     const unsigned char u = ty[2 * (ra * ng + ap)];
     const int dg = diag[ap];
     EDGE(last + ap, last + a, ty[nbt + 2 * ap + 1]);
-    for (size_t r = nr - 2;; r--) {
-      size_t pa = r * ng + (dg ? a : ap), pb = (r + 1) * ng + (dg ? ap : a);
-      if (sd[pa] != sd[pb])
-        EDGE(pa, pb, u);
-      if ((int)r == ec[a])
-        break;
-      EDGE(r * ng + ap, r * ng + a, u);
-    }
+    quad_cuts(sd, ng, ap, a, dg, (long)nr - 2, ec[a], -1, 0, u, ea, eb, T, &n);
   }
   for (size_t k = 0; k < ng && !sd[Ca]; k++) {
     const size_t q = k, q1 = k + 1 < ng ? k + 1 : 0;
@@ -1839,23 +1841,11 @@ static int aft_cap_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size
       continue; /* cap triangle q: spoke k to spoke k+1 */
     if (e == (int)vcap) { /* out of the cap by the last ring's edge, then up to band f */
       EDGE(last + q, last + q1, ucap);
-      for (size_t r = nr - 2;; r--) {
-        size_t pa = r * ng + (dg ? q1 : q), pb = (r + 1) * ng + (dg ? q : q1);
-        if (sd[pa] != sd[pb])
-          EDGE(pa, pb, u);
-        if ((int)r == f)
-          break;
-        EDGE(r * ng + q, r * ng + q1, u);
-      }
+      quad_cuts(sd, ng, q, q1, dg, (long)nr - 2, f, -1, 0, u, ea, eb, T, &n);
       continue;
     }
     if (f == (int)vcap) { /* down from band e to the last ring, its edge into the cap */
-      for (size_t r = (size_t)e; r + 1 < nr; r++) {
-        size_t pa = r * ng + (dg ? q1 : q), pb = (r + 1) * ng + (dg ? q : q1);
-        if (sd[pa] != sd[pb])
-          EDGE(pa, pb, u);
-        EDGE((r + 1) * ng + q, (r + 1) * ng + q1, u);
-      }
+      quad_cuts(sd, ng, q, q1, dg, e, (long)nr - 2, +1, 1, u, ea, eb, T, &n);
       continue;
     }
     const long m = band_to_band(w, &ty[2 * (ra * ng)], k, e, f, ea + n, eb + n, T + n);
