@@ -1039,32 +1039,16 @@ static long find_band(const tds_wetted_ws *w, double c, int tie)
   return r;
 }
 
-/* One loop for sure?  With the ring layout: when the groups the plane can
- * reach are consecutive ring bands (no cap), every ring ahead of them is
- * wholly +, every ring behind wholly -, the caps on those sides, and along
- * every column k the sides fall at most once from + to -, then the + and -
- * parts of the hull surface are each connected, so (the surface being a
- * sphere) their common boundary is one loop.  Columns 0 .. kn-1 are
- * checked (kn = ng, or ng/2 when the other half is their mirror image). */
-static int one_loop_layout(const tds_wetted_ws *w, double c, int tie, size_t gfirst, size_t glast,
-                           size_t nbox, size_t kn, const unsigned *plus)
+/* Along columns 0 .. kn-1 the sides fall at most once from ring ra to ring
+ * rb (no - above a +): 1, else 0.  (A ring pair whose first is wholly +
+ * or second wholly - passes; plus: the + counts of the rings classified
+ * for this plane, or NULL.) */
+static int sides_fall_once(const tds_wetted_ws *w, size_t ra, size_t rb, size_t kn,
+                           const unsigned *plus)
 {
-  if (!w->bands || w->opts.walk_only || !(w->N[0] > 0) || gfirst == 0 || glast >= w->nring ||
-      glast - gfirst + 1 != nbox)
-    return 0;
-  double lo = c - w->eps, hi = c + w->eps;
-#define ALLPLUS(d) ((d) > hi || (tie && (d) >= lo))
-#define ALLMINUS(d) (tie ? (d) < lo : (d) <= hi)
-  size_t ra = gfirst - 1, rb = glast, ng = w->ng; /* rings with their sides known */
-  if (!ALLPLUS(w->dcap[0]) || !ALLMINUS(w->dcap[1]) || (ra > 0 && !ALLPLUS(w->pmin[ra - 1])) ||
-      (rb + 1 < w->nring && !ALLMINUS(w->smax[rb + 1])))
-    return 0;
-#undef ALLPLUS
-#undef ALLMINUS
+  const size_t ng = w->ng;
   const unsigned char *sd = w->side;
   for (size_t r = ra; r < rb; r++) {
-    /* (a ring pair whose first is wholly + or second wholly - passes;
-     * plus: the + counts of whole rings classified, or NULL) */
     if (plus && (plus[r] == ng || plus[r + 1] == 0))
       continue;
     const unsigned char *s0 = sd + r * ng, *s1 = s0 + ng;
@@ -1081,6 +1065,31 @@ static int one_loop_layout(const tds_wetted_ws *w, double c, int tie, size_t gfi
         return 0;
   }
   return 1;
+}
+
+/* One loop for sure?  With the ring layout: when the groups the plane can
+ * reach are consecutive ring bands (no cap), every ring ahead of them is
+ * wholly +, every ring behind wholly -, the caps on those sides, and along
+ * every column k the sides fall at most once from + to -, then the + and -
+ * parts of the hull surface are each connected, so (the surface being a
+ * sphere) their common boundary is one loop.  Columns 0 .. kn-1 are
+ * checked (kn = ng, or ng/2 when the other half is their mirror image). */
+static int one_loop_layout(const tds_wetted_ws *w, double c, int tie, size_t gfirst, size_t glast,
+                           size_t nbox, size_t kn, const unsigned *plus)
+{
+  if (!w->bands || w->opts.walk_only || !(w->N[0] > 0) || gfirst == 0 || glast >= w->nring ||
+      glast - gfirst + 1 != nbox)
+    return 0;
+  double lo = c - w->eps, hi = c + w->eps;
+#define ALLPLUS(d) ((d) > hi || (tie && (d) >= lo))
+#define ALLMINUS(d) (tie ? (d) < lo : (d) <= hi)
+  size_t ra = gfirst - 1, rb = glast; /* rings with their sides known */
+  if (!ALLPLUS(w->dcap[0]) || !ALLMINUS(w->dcap[1]) || (ra > 0 && !ALLPLUS(w->pmin[ra - 1])) ||
+      (rb + 1 < w->nring && !ALLMINUS(w->smax[rb + 1])))
+    return 0;
+#undef ALLPLUS
+#undef ALLMINUS
+  return sides_fall_once(w, ra, rb, kn, plus);
 }
 
 /* cut_point's arithmetic for ring vertices, along the coordinate arrays:
@@ -1159,7 +1168,10 @@ static int edges_reserve(tds_wetted_ws *w, size_t need)
  * sides fall once over rings ra .. rb (one_loop_layout), so it crosses
  * after its + rings.  NULL when a column is wholly + or - (or out of
  * memory: the callers then take the general route). */
-static const int *column_bands(tds_wetted_ws *w, size_t ra, size_t rb, size_t kn)
+/* Columns 0 .. kn-1's + rings over rings ra .. rb, less one, plus ra, into
+ * w->ecol (the band where a column whose sides fall once crosses; ra - 1
+ * when it is - at ring ra, rb when + throughout), or NULL out of memory. */
+static int *column_sums(tds_wetted_ws *w, size_t ra, size_t rb, size_t kn)
 {
   int ok = 1;
   GROW(w->ecol, w->ecolcap, kn, ok);
@@ -1173,6 +1185,14 @@ static const int *column_bands(tds_wetted_ws *w, size_t ra, size_t rb, size_t kn
   for (size_t r = ra; r <= rb; r++)
     for (size_t k = 0; k < kn; k++)
       ec[k] += sd[r * ng + k];
+  return ec;
+}
+
+static const int *column_bands(tds_wetted_ws *w, size_t ra, size_t rb, size_t kn)
+{
+  const int *ec = column_sums(w, ra, rb, kn);
+  if (!ec)
+    return NULL;
   int bad = 0; /* (one vector pass, no early exit) */
   for (size_t k = 0; k < kn; k++)
     bad |= (ec[k] < (int)ra) | (ec[k] >= (int)rb);
@@ -1549,31 +1569,14 @@ static long ring_through(const tds_wetted_ws *w, double c, int tie)
 }
 
 /* For the cap routes: when along every column the sides fall at most once
- * over rings r0 .. r1, each column's last + ring less one into *ec
- * (w->ecol: r0 - 1 for a column - at ring r0, r1 for one + throughout):
- * 1; 0 when a - lies above a +; -1 out of memory. */
+ * over rings r0 .. r1, column_sums into *ec: 1; 0 when a - lies above a
+ * +; -1 out of memory. */
 static int column_crossings(tds_wetted_ws *w, size_t r0, size_t r1, int **ec)
 {
-  const size_t ng = w->ng;
-  const unsigned char *sd = w->side;
-  for (size_t r = r0; r < r1; r++) {
-    const unsigned char *s0 = sd + r * ng, *s1 = s0 + ng;
-    for (size_t k = 0; k < ng; k++)
-      if (s0[k] < s1[k])
-        return 0;
-  }
-  int ok = 1;
-  GROW(w->ecol, w->ecolcap, ng, ok);
-  if (!ok)
-    return -1;
-  int *e = w->ecol;
-  for (size_t k = 0; k < ng; k++)
-    e[k] = (int)r0 - 1;
-  for (size_t r = r0; r <= r1; r++)
-    for (size_t k = 0; k < ng; k++)
-      e[k] += sd[r * ng + k];
-  *ec = e;
-  return 1;
+  if (!sides_fall_once(w, r0, r1, w->ng, w->rplus))
+    return 0;
+  *ec = column_sums(w, r0, r1, w->ng);
+  return *ec ? 1 : -1;
 }
 
 /* The cuts of quad column k from column k's crossing in band e to column
