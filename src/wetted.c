@@ -94,8 +94,7 @@ struct tds_wetted_ws {
   /* scratch */
   tds_pt *lp; /* loop points */
   double *lf; /* their height above the surface, f = z - z_s(y) */
-  unsigned char *lwb; /* clip_loop: 1 for a wet point (64 padded), */
-  uint64_t *lww;      /* and as bits */
+  uint64_t *lww;      /* clip_loop: the wet points as bits */
   size_t lwcap;       /* (words) */
   unsigned char *lt; /* type of the segment ending at each loop point */
   size_t ln, lcap;
@@ -627,7 +626,6 @@ void tds_wetted_ws_free(tds_wetted_ws *w)
   free(w->lf);
   free(w->cy);
   free(w->cz);
-  free(w->lwb);
   free(w->lww);
   free(w->lt);
   free(w->ea);
@@ -2034,31 +2032,149 @@ static int closed_piece(tds_wetted_ws *w, const tds_pt *p, const unsigned char *
   return TDS_OK;
 }
 
-/* The loop's wet flags (f > 0, or z > 0 when f is NULL) as bits in
- * w->lww; returns the count of wet points, -1 out of memory. */
-static long wet_bits(tds_wetted_ws *w, const tds_pt *p, const double *f, size_t m)
+/* Vector lanes for the bit tests: four in the AVX2 build, two in the
+ * baseline (each lane the scalar operations: the same bits); the lanes'
+ * signs as bits by movmskpd where there is one. */
+#if defined(__AVX__)
+#define VN 4
+typedef v4d vnd;
+typedef v4l vnl;
+static inline vnd vn_load(const double *p) { return ld4(p); }
+static inline unsigned vn_mask(vnl m) { return (unsigned)__builtin_ia32_movmskpd256((vnd)m); }
+#else
+#define VN 2
+typedef v2d vnd;
+typedef v2l vnl;
+static inline vnd vn_load(const double *p) { return ld2(p); }
+#if defined(__SSE2__)
+static inline unsigned vn_mask(vnl m) { return (unsigned)__builtin_ia32_movmskpd((vnd)m); }
+#else
+static inline unsigned vn_mask(vnl m) { return (unsigned)((m[0] & 1) | (m[1] & 2)); }
+#endif
+#endif
+static inline vnd vn_set(double x)
 {
-  const size_t nw = (m + 63) / 64;
+  vnd v;
+  for (int q = 0; q < VN; q++)
+    v[q] = x;
+  return v;
+}
+static inline void vn_store(double *p, vnd v) { memcpy(p, &v, sizeof v); }
+/* the y and the z of points p[0 .. VN-1] in lanes */
+static inline void vn_yz(const tds_pt *p, vnd *y, vnd *z)
+{
+  vnd a, b;
+  memcpy(&a, p, sizeof a);
+  memcpy(&b, (const char *)p + sizeof a, sizeof b);
+#if VN == 4
+  *y = __builtin_shuffle(a, b, (vnl){0, 2, 4, 6});
+  *z = __builtin_shuffle(a, b, (vnl){1, 3, 5, 7});
+#else
+  *y = __builtin_shuffle(a, b, (vnl){0, 2});
+  *z = __builtin_shuffle(a, b, (vnl){1, 3});
+#endif
+}
+
+static int wet_words(tds_wetted_ws *w, size_t nw)
+{
   if (nw > w->lwcap) {
+    size_t c = w->lwcap;
     int ok = 1;
-    size_t c1 = w->lwcap, c2 = w->lwcap;
-    GROW(w->lww, c1, nw, ok);
-    GROW(w->lwb, c2, 64 * nw, ok);
+    GROW(w->lww, c, nw, ok);
     if (!ok)
-      return -1;
+      return TDS_ENOMEM;
     w->lwcap = nw;
   }
-  unsigned char *restrict b = w->lwb;
-  long n = 0;
-  if (f)
-    for (size_t j = 0; j < m; j++)
-      n += b[j] = f[j] > 0;
-  else
-    for (size_t j = 0; j < m; j++)
-      n += b[j] = p[j].z > 0;
-  memset(b + m, 0, 64 * nw - m);
-  pack_bits(b, nw, w->lww);
-  return n;
+  return TDS_OK;
+}
+
+/* Calm water: the loop's wet flags (z > 0) as bits in w->lww, in vector
+ * lanes; returns the count of wet points, -1 out of memory. */
+static long calm_bits(tds_wetted_ws *w, const tds_pt *p, size_t m)
+{
+  const size_t nw = (m + 63) / 64;
+  if (wet_words(w, nw) != TDS_OK)
+    return -1;
+  const vnd ZERO = vn_set(0.0);
+  long nwet = 0;
+  for (size_t wd = 0; wd < nw; wd++) {
+    const size_t k0 = 64 * wd, nk = m - k0 < 64 ? m - k0 : 64;
+    uint64_t wet = 0;
+    size_t k = 0;
+    for (; k + VN <= nk; k += VN) {
+      vnd y, z;
+      vn_yz(p + k0 + k, &y, &z);
+      wet |= (uint64_t)vn_mask(z > ZERO) << k;
+    }
+    for (; k < nk; k++)
+      wet |= (uint64_t)(p[k0 + k].z > 0) << k;
+    w->lww[wd] = wet;
+    nwet += __builtin_popcountll(wet);
+  }
+  return nwet;
+}
+
+/* Under the wave: f of the loop's points p[0 .. m-1] as clip_loop defines
+ * it (z - zhi above the band [zlo, zhi]: wet; z - zlo below it: dry; fval
+ * in it: the surface evaluated only there), the wet bits (f > 0) into
+ * w->lww, and in *bad whether some edge a -> b may need the sample walk:
+ * more than one sample (edge_samples' test) and not wholly below or above
+ * the band.  In vector lanes, each the scalar operations: the same f, bits
+ * and answer.  Returns the count of wet points, -1 out of memory. */
+static long wave_bits(tds_wetted_ws *w, const tds_pt *p, double *restrict f, size_t m,
+                      const surface *s, double zlo, double zhi, int *bad)
+{
+  const size_t nw = (m + 63) / 64;
+  if (wet_words(w, nw) != TDS_OK)
+    return -1;
+  const double ky = s->ky;
+  const vnd LO = vn_set(zlo), HI = vn_set(zhi), KY = vn_set(ky), TWO = vn_set(2.0),
+            ONE = vn_set(1.0);
+  vnl ABS, bv;
+  for (int q = 0; q < VN; q++)
+    ABS[q] = 0x7fffffffffffffffLL, bv[q] = 0;
+  int bd = 0;
+  long nwet = 0;
+  for (size_t wd = 0; wd < nw; wd++) {
+    const size_t k0 = 64 * wd, nk = m - k0 < 64 ? m - k0 : 64;
+    uint64_t wet = 0, inb = 0;
+    size_t k = 0;
+    for (; k + VN <= nk && k0 + k + VN < m; k += VN) { /* points j .., edges j -> j+1 .. */
+      const size_t j = k0 + k;
+      vnd y, z, y1, z1;
+      vn_yz(p + j, &y, &z);
+      vn_yz(p + j + 1, &y1, &z1);
+      const vnl hi = z > HI, lo = z < LO, hi1 = z1 > HI, lo1 = z1 < LO;
+      vn_store(f + j, (vnd)(((vnl)(z - HI) & hi) | ((vnl)(z - LO) & ~hi)));
+      wet |= (uint64_t)vn_mask(hi) << k; /* (z > zhi: z - zhi > 0) */
+      inb |= (uint64_t)vn_mask(~(hi | lo)) << k;
+      const vnd sp = (vnd)((vnl)(KY * (y1 - y)) & ABS) * TWO;
+      bv |= ~(sp < ONE) & ~((lo & lo1) | (hi & hi1));
+    }
+    for (; k < nk; k++) { /* the rest, with the closing edge m-1 -> 0 */
+      const size_t j = k0 + k, j1 = j + 1 < m ? j + 1 : 0;
+      const double z = p[j].z, z1 = p[j1].z;
+      if (z > zhi)
+        f[j] = z - zhi, wet |= (uint64_t)1 << k;
+      else if (z < zlo)
+        f[j] = z - zlo;
+      else
+        inb |= (uint64_t)1 << k;
+      const int out = ((z < zlo) & (z1 < zlo)) | ((z > zhi) & (z1 > zhi));
+      bd |= !(fabs(ky * (p[j1].y - p[j].y)) * 2.0 < 1) & !out;
+    }
+    for (uint64_t b = inb; b; b &= b - 1) { /* the points in the band */
+      const unsigned q = (unsigned)__builtin_ctzll(b);
+      f[k0 + q] = fval(s, p[k0 + q]);
+      wet |= (uint64_t)(f[k0 + q] > 0) << q;
+    }
+    w->lww[wd] = wet;
+    nwet += __builtin_popcountll(wet);
+  }
+  for (int q = 0; q < VN; q++)
+    bd |= bv[q] != 0;
+  *bad = bd;
+  return nwet;
 }
 
 /* The first offset in [from, m) from s0 (point s0 + offset mod m) whose
@@ -2082,7 +2198,7 @@ static size_t next_offset(const uint64_t *bits, size_t m, size_t s0, size_t from
  * the intercept on the edge into the water, the wet run and the intercept
  * on the edge out, its segment types those of the edges into its points
  * and out of its last (ty[b] of every edge a -> b with a wet end).  Wet
- * as wet_bits found it (f > 0, or z > 0 in calm water); the intercepts
+ * as wave_bits or calm_bits found it (f > 0, or z > 0 in calm water); the intercepts
  * from fval at both ends, as the wave's sample walk takes them. */
 static int clip_runs(tds_wetted_ws *w, const tds_pt *p, const unsigned char *ty, size_t m,
                      size_t s0, const surface *s)
@@ -2093,7 +2209,7 @@ static int clip_runs(tds_wetted_ws *w, const tds_pt *p, const unsigned char *ty,
   if (!ok)
     return TDS_ENOMEM;
   /* offsets o from s0 (point s0 + o mod m): the wet runs [o, e) between
-   * dry points o - 1 and e, found from the wet bits (wet_bits) */
+   * dry points o - 1 and e, found from the wet bits */
   const uint64_t *wet = w->lww;
 #define AT(o) ((o) < m - s0 ? s0 + (o) : s0 + (o) - m)
   size_t o = 1;
@@ -2192,7 +2308,7 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
   if (!s->wave) {
     /* calm water: f = z (fval's z - 0) is linear along an edge, one
      * crossing at most: the runs from the first dry point */
-    long nwet = wet_bits(w, p, NULL, m);
+    long nwet = calm_bits(w, p, m);
     if (nwet < 0)
       return TDS_ENOMEM;
     if ((size_t)nwet == m) /* submerged: the whole loop is one closed piece */
@@ -2206,38 +2322,26 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
    * is asked of a vertex's f below); the surface is evaluated for the
    * points between, and the intercepts take exact values at both ends
    * (fval again). */
-  size_t nwet = 0, s0 = m;
   double zlo = -INFINITY, zhi = INFINITY;
   if (!w->opts.plain_clip)
     surface_band(s, p, m, &zlo, &zhi);
-  for (size_t j = 0; j < m; j++) {
-    double z = p[j].z;
-    f[j] = z > zhi ? z - zhi : z < zlo ? z - zlo : fval(s, p[j]);
-    if (f[j] > 0)
-      nwet++;
-    else if (s0 == m || (s0 < rot && j >= rot))
-      s0 = j; /* (the first dry point from the start rot round) */
+  int bad = 0;
+  const long nw = wave_bits(w, p, f, m, s, zlo, zhi, &bad);
+  if (nw < 0)
+    return TDS_ENOMEM;
+  const size_t nwet = (size_t)nw;
+  size_t s0 = m; /* the first dry point from the start rot round */
+  if (nwet < m) {
+    s0 = find_bit(w->lww, rot, m, 0);
+    if (s0 == m)
+      s0 = find_bit(w->lww, 0, rot, 0);
   }
-  if (nwet < m && !w->opts.plain_clip) {
-    /* every edge one sample (under half a radian of wave phase: edge_samples'
-     * test), or wholly above the band or wholly below it (its samples all
-     * dry or all wet, as its ends: they change nothing in the walk below,
-     * e.g. a dry deck edge across the section): the runs */
-    int bad = 0; /* (branch-free, in lanes; the closing edge after) */
-    const double ky = s->ky;
-    for (size_t j = 0; j + 1 < m; j++) {
-      const double ay = p[j].y, az = p[j].z, by = p[j + 1].y, bz = p[j + 1].z;
-      const int out = ((az < zlo) & (bz < zlo)) | ((az > zhi) & (bz > zhi));
-      bad |= !(fabs(ky * (by - ay)) * 2.0 < 1) & !out;
-    }
-    {
-      const tds_pt a = p[m - 1], b = p[0];
-      const int out = ((a.z < zlo) & (b.z < zlo)) | ((a.z > zhi) & (b.z > zhi));
-      bad |= !(fabs(ky * (b.y - a.y)) * 2.0 < 1) & !out;
-    }
-    if (!bad)
-      return wet_bits(w, p, f, m) < 0 ? TDS_ENOMEM : clip_runs(w, p, ty, m, s0, s);
-  }
+  /* every edge one sample (under half a radian of wave phase), or wholly
+   * above the band or wholly below it (its samples all dry or all wet, as
+   * its ends: they change nothing in the walk below, e.g. a dry deck edge
+   * across the section): the runs */
+  if (nwet < m && !w->opts.plain_clip && !bad)
+    return clip_runs(w, p, ty, m, s0, s);
   int in = 0; /* inside an open arc */
   /* Wave: each edge is sampled so that no crest or trough between two
    * contour points is missed (a deck edge is one long segment); the walk
@@ -2455,26 +2559,6 @@ static int inline_point(tds_pt a, tds_pt b, tds_pt q, double tol)
   return cr * cr <= tol * tol * (wy * wy + wz * wz);
 }
 
-/* Vector lanes for the bit tests: four in the AVX2 build, two in the
- * baseline (each lane the scalar operations: the same bits); the lanes'
- * signs as bits by movmskpd where there is one. */
-#if defined(__AVX__)
-#define VN 4
-typedef v4d vnd;
-typedef v4l vnl;
-static inline vnd vn_load(const double *p) { return ld4(p); }
-static inline unsigned vn_mask(vnl m) { return (unsigned)__builtin_ia32_movmskpd256((vnd)m); }
-#else
-#define VN 2
-typedef v2d vnd;
-typedef v2l vnl;
-static inline vnd vn_load(const double *p) { return ld2(p); }
-#if defined(__SSE2__)
-static inline unsigned vn_mask(vnl m) { return (unsigned)__builtin_ia32_movmskpd((vnd)m); }
-#else
-static inline unsigned vn_mask(vnl m) { return (unsigned)((m[0] & 1) | (m[1] & 2)); }
-#endif
-#endif
 
 /* Bit j-2 of pass[] for each point j >= 2 that clean's common case
  * (below) pushes when the two before it are p[j-2] and p[j-1]: not a
