@@ -2199,9 +2199,10 @@ static size_t next_offset(const uint64_t *bits, size_t m, size_t s0, size_t from
  * on the edge out, its segment types those of the edges into its points
  * and out of its last (ty[b] of every edge a -> b with a wet end).  Wet
  * as wave_bits or calm_bits found it (f > 0, or z > 0 in calm water); the intercepts
- * from fval at both ends, as the wave's sample walk takes them. */
+ * from fval at both ends, as the wave's sample walk takes them (wave_bits'
+ * f where it is fval: in the band [zlo, zhi]; f NULL in calm water). */
 static int clip_runs(tds_wetted_ws *w, const tds_pt *p, const unsigned char *ty, size_t m,
-                     size_t s0, const surface *s)
+                     size_t s0, const surface *s, const double *f, double zlo, double zhi)
 {
   int ok = 1;
   GROW(w->ap, w->acap, w->an + 2 * m, ok);
@@ -2212,6 +2213,7 @@ static int clip_runs(tds_wetted_ws *w, const tds_pt *p, const unsigned char *ty,
    * dry points o - 1 and e, found from the wet bits */
   const uint64_t *wet = w->lww;
 #define AT(o) ((o) < m - s0 ? s0 + (o) : s0 + (o) - m)
+#define FV(j) (f && !(p[j].z > zhi) && !(p[j].z < zlo) ? f[j] : fval(s, p[j]))
   size_t o = 1;
   for (;;) {
     o = next_offset(wet, m, s0, o, 1);
@@ -2222,7 +2224,7 @@ static int clip_runs(tds_wetted_ws *w, const tds_pt *p, const unsigned char *ty,
     r->start = w->an, r->area = 0, r->closed = 0;
     tds_pt *out = w->ap + w->an;
     size_t a = AT(o - 1), b = AT(o);
-    *out++ = intercept(s, p[a], p[b], fval(s, p[a]), fval(s, p[b])); /* into the water */
+    *out++ = intercept(s, p[a], p[b], FV(a), FV(b)); /* into the water */
     size_t n = e - o;
     size_t first = m - b < n ? m - b : n; /* points before the wrap */
     memcpy(out, p + b, first * sizeof *p);
@@ -2234,13 +2236,14 @@ static int clip_runs(tds_wetted_ws *w, const tds_pt *p, const unsigned char *ty,
     for (size_t q = 0; q < n - first; q++)
       sg |= ty[q];
     a = AT(e - 1), b = AT(e);
-    *out++ = intercept(s, p[a], p[b], fval(s, p[a]), fval(s, p[b])); /* out (b is dry) */
+    *out++ = intercept(s, p[a], p[b], FV(a), FV(b)); /* out (b is dry) */
     r->seg = (unsigned)sg | ty[b];
     w->an = (size_t)(out - w->ap);
     r->n = w->an - r->start;
     o = e + 1;
   }
 #undef AT
+#undef FV
   return TDS_OK;
 }
 
@@ -2314,7 +2317,7 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
     if ((size_t)nwet == m) /* submerged: the whole loop is one closed piece */
       return closed_piece(w, p, ty, m, rot);
     size_t s0 = find_bit(w->lww, rot, m, 0);
-    return clip_runs(w, p, ty, m, s0 < m ? s0 : find_bit(w->lww, 0, rot, 0), s);
+    return clip_runs(w, p, ty, m, s0 < m ? s0 : find_bit(w->lww, 0, rot, 0), s, NULL, 0, 0);
   }
   /* Under the wave the surface at these points lies in [zlo, zhi]
    * (surface_band): a point deeper than zhi is wet and one higher than zlo
@@ -2341,7 +2344,7 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
    * its ends: they change nothing in the walk below, e.g. a dry deck edge
    * across the section): the runs */
   if (nwet < m && !w->opts.plain_clip && !bad)
-    return clip_runs(w, p, ty, m, s0, s);
+    return clip_runs(w, p, ty, m, s0, s, f, zlo, zhi);
   int in = 0; /* inside an open arc */
   /* Wave: each edge is sampled so that no crest or trough between two
    * contour points is missed (a deck edge is one long segment); the walk
@@ -2978,8 +2981,11 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
   const tds_pt *src = &w->ap[r->start];
   size_t n = r->n;
   if (!r->closed) {
-    /* from the port (smaller y) intercept round the keel */
-    if (src[0].y > src[n - 1].y)
+    /* from the port (smaller y) intercept round the keel; intercepts closer
+     * than tol (a piece that meets the surface in a point, below) in the
+     * wet contour's sense, a negative shoelace, which their order, a
+     * matter of rounding, would not tell */
+    if (dist2(src[0], src[n - 1]) <= tol * tol ? shoelace(src, n) > 0 : src[0].y > src[n - 1].y)
       for (size_t i = 0; i < n; i++)
         out->p[i] = src[n - 1 - i];
     else
@@ -3074,13 +3080,15 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
     return TDS_OK;
   }
   tds_pt p0 = out->p[0], p1 = out->p[k - 1];
-  double al = s.wave ? atan2(p1.z - p0.z, p1.y - p0.y) : 0.0;
+  double al = atan2(p1.z - p0.z, p1.y - p0.y);
   double ym = 0.5 * (p0.y + p1.y), zm = 0.5 * (p0.z + p1.z);
   double ca = cos(al), sa = sin(al);
+  const tds_pt *restrict q = out->p;
+  tds_pt *restrict hp = hyd->p;
   for (size_t i = 0; i < k; i++) {
-    double dy = out->p[i].y - ym, dz = out->p[i].z - zm;
-    hyd->p[i].y = s.wave ? ym + ca * dy + sa * dz : out->p[i].y;
-    hyd->p[i].z = s.wave ? -sa * dy + ca * dz : out->p[i].z;
+    double dy = q[i].y - ym, dz = q[i].z - zm;
+    hp[i].y = ym + ca * dy + sa * dz;
+    hp[i].z = -sa * dy + ca * dz;
   }
   hyd->p[0].z = hyd->p[k - 1].z = 0.0;
   hyd->n = k;

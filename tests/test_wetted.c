@@ -1589,6 +1589,62 @@ static void test_plain_clip(const char *path)
 }
 
 
+/* The sense of every contour (wetted.h): port -> keel -> starboard, a
+ * negative shoelace in (y, z down), the closed ones too (SUBMERGED: the
+ * whole loop under water, or a piece that meets the surface only in a
+ * point, whose two intercepts then coincide and cannot tell port from
+ * starboard), at attitudes to roll 30, pitch 20, yaw 24 degrees with heave
+ * and sway, every third in a wave (8 headings, 4 lengths, 6 phases). */
+static void test_sense(const char *path)
+{
+  tds_hull *h = load(path);
+  tds_wetted_ws *w = h ? tds_wetted_ws_new(h) : NULL;
+  if (w) {
+    const double L = tds_hull_lpp(h);
+    size_t wet = 0, sub = 0, bad = 0;
+    char first[160] = "";
+    for (int a = 0; a < 600; a++) {
+      double xi[6];
+      deg(xi, 0, 0.003 * (a % 5 - 2), 0.004 * (a % 7 - 3), (a % 13 - 6) * 5.0, (a % 11 - 5) * 4.0,
+          (a % 9 - 4) * 6.0);
+      if (a >= 400)
+        xi[3] *= 0.3, xi[4] *= 0.2, xi[5] *= 0.3;
+      tds_wave wv;
+      tds_error e;
+      tds_wave_init(&wv, L / 50, sqrt(9.81 * 2 * TDS_PI / L) * (1 + 0.1 * (a % 4)), (a % 8) * 45 * TDS_DEG,
+                    0.1 * (a % 6), 9.81, &e);
+      const tds_section *sec;
+      if (tds_wetted_sections(w, xi, a % 3 == 0 ? &wv : NULL, 0.37 * a, &sec, NULL, NULL, &e) != TDS_OK) {
+        bad++;
+        continue;
+      }
+      for (size_t i = 0; i < tds_wetted_nsections(w); i++) {
+        const tds_section *s = &sec[i];
+        if (s->n < 3)
+          continue;
+        double t = 0;
+        for (size_t j = 0; j < s->n; j++) {
+          const tds_pt *u = &s->p[j], *v = &s->p[j + 1 < s->n ? j + 1 : 0];
+          t += u->y * v->z - v->y * u->z;
+        }
+        if (s->flags & TDS_SEC_SUBMERGED)
+          sub++;
+        else
+          wet++;
+        if (!(t < 0) && !bad++)
+          snprintf(first, sizeof first, ", first: attitude %d section %zu (flags %u)", a, i + 1, s->flags);
+      }
+    }
+    char id[64];
+    snprintf(id, sizeof id, "wetted-sense-%s", hull_tag(path));
+    check_true(id, bad == 0 && sub > 100 && wet > 1000,
+               "%s: every contour port -> keel -> starboard (negative shoelace): %zu wet, %zu closed, %zu "
+               "not%s", path, wet, sub, bad, first);
+  }
+  tds_wetted_ws_free(w);
+  tds_hull_free(h);
+}
+
 /* The cleaning's pretest (runs of plain points kept wholesale) against the
  * cleaning point by point (plain_clean), bit for bit: points, flags,
  * properties and the hydrodynamic contours, at random attitudes (roll to
@@ -1755,6 +1811,9 @@ int main(void)
   test_plain_clean("hulls/box.hull");
   test_plain_clean("hulls/wigley.hull");
   test_plain_clean("hulls/series60.hull");
+  test_sense("hulls/box.hull");
+  test_sense("hulls/wigley.hull");
+  test_sense("hulls/series60.hull");
   test_isa();
   return check_summary();
 }
