@@ -1967,32 +1967,51 @@ static tds_pt intercept(const surface *s, tds_pt p, tds_pt q, double fp, double 
     r.z = 0.0;
     return r;
   }
-  /* Illinois (modified regula falsi) on u in [0, 1] */
-  double u0 = 0, u1 = 1, f0 = fp, f1 = fq, u = 0;
-  int side = 0;
-  for (int it = 0; it < 60; it++) {
-    u = (u0 * f1 - u1 * f0) / (f1 - f0);
-    if (!(u >= u0 && u <= u1))
-      u = 0.5 * (u0 + u1);
-    tds_pt m = {p.y + u * (q.y - p.y), p.z + u * (q.z - p.z)};
-    double fm = fval(s, m);
-    if ((fm > 0) == (f1 > 0)) {
-      u1 = u, f1 = fm;
-      if (side == -1)
-        f0 *= 0.5;
-      side = -1;
-    } else {
-      u0 = u, f0 = fm;
-      if (side == 1)
-        f1 *= 0.5;
-      side = 1;
-    }
-    if (u1 - u0 < 1e-15 || fm == 0)
-      break;
+  /* Halley's method on g(u) = f(p + u (q - p)) = z(u) + eta0 cos(theta(u)),
+   * theta = phi0 + ky y(u), from the secant's point, each step kept inside
+   * the bracket of opposite wetness (bisection otherwise); g, g' and g''
+   * from one sine-cosine pair.  |g''| <= M = eta0 (ky dy)^2 on the edge,
+   * so the Newton point u + t, t = -g/g', is within M t^2 / |g'| of the
+   * root (Taylor; 4 M |t| < |g'| keeps the root that near): it is the
+   * answer once that is below 1e-17 of the edge (1e-17 m on a 1 m edge).
+   * The edge spans under half a radian of wave phase (a sample of
+   * edge_samples), g is nearly linear and Halley's steps fall as e, e^3:
+   * two or three evaluations as a rule. */
+  if (q.y < p.y || (q.y == p.y && q.z < p.z)) { /* (the edge either way: the same point) */
+    const tds_pt t = p;
+    const double ft = fp;
+    p = q, q = t, fp = fq, fq = ft;
   }
-  r.y = p.y + u * (q.y - p.y);
-  r.z = surf_z(s, r.y);
-  return r;
+  const double dy = q.y - p.y, dz = q.z - p.z, eta = s->eta0, kd = s->ky * dy;
+  const double M = eta * kd * kd;
+  double u0 = 0, u1 = 1, f1 = fq, u = fp / (fp - fq);
+  if (!(u >= 0 && u <= 1))
+    u = 0.5;
+  for (int it = 0;; it++) {
+    const double th = s->phi0 + s->ky * (p.y + u * dy), sn = sin(th), cs = cos(th);
+    const double g = (p.z + u * dz) - -eta * cs; /* (fval) */
+    if (g == 0 || u1 - u0 < 1e-15 || it == 80) { /* (on the surface: z_s at y) */
+      r.y = p.y + u * dy;
+      r.z = -eta * cs;
+      return r;
+    }
+    if ((g > 0) == (f1 > 0))
+      u1 = u, f1 = g;
+    else
+      u0 = u;
+    const double g1 = dz - eta * kd * sn, t = -g / g1;
+    if (M * t * t <= 1e-17 * fabs(g1) && 4 * M * fabs(t) < fabs(g1) && u + t >= u0 &&
+        u + t <= u1) {
+      r.y = p.y + (u + t) * dy;
+      r.z = surf_z(s, r.y);
+      return r;
+    }
+    const double g2 = -eta * kd * kd * cs;
+    double un = u - 2 * g * g1 / (2 * g1 * g1 - g * g2);
+    if (!(un > u0 && un < u1))
+      un = 0.5 * (u0 + u1);
+    u = un;
+  }
 }
 
 /* Samples of the edge a -> b for the wave: one per 0.5 rad of wave phase
