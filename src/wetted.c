@@ -94,7 +94,8 @@ struct tds_wetted_ws {
   /* scratch */
   tds_pt *lp; /* loop points */
   double *lf; /* their height above the surface, f = z - z_s(y) */
-  uint64_t *lww;      /* clip_loop: the wet points as bits */
+  uint64_t *lww;      /* clip_loop: the wet points as bits, */
+  uint64_t *lwi;      /* and the points whose f is fval (wave_bits) */
   size_t lwcap;       /* (words) */
   unsigned char *lt; /* type of the segment ending at each loop point */
   size_t ln, lcap;
@@ -627,6 +628,7 @@ void tds_wetted_ws_free(tds_wetted_ws *w)
   free(w->cy);
   free(w->cz);
   free(w->lww);
+  free(w->lwi);
   free(w->lt);
   free(w->ea);
   free(w->eb);
@@ -2097,9 +2099,10 @@ static inline void vn_yz(const tds_pt *p, vnd *y, vnd *z)
 static int wet_words(tds_wetted_ws *w, size_t nw)
 {
   if (nw > w->lwcap) {
-    size_t c = w->lwcap;
+    size_t c = w->lwcap, c2 = w->lwcap;
     int ok = 1;
     GROW(w->lww, c, nw, ok);
+    GROW(w->lwi, c2, nw, ok);
     if (!ok)
       return TDS_ENOMEM;
     w->lwcap = nw;
@@ -2133,16 +2136,85 @@ static long calm_bits(tds_wetted_ws *w, const tds_pt *p, size_t m)
   return nwet;
 }
 
+/* Where the wave surface z_s(y) = -eta0 cos(phi0 + ky y) can be at a
+ * loop's points p[0 .. n-1], as evaluated there, padded for rounding:
+ * (1) in [zlo, zhi]: the phases run over [phi(ymin), phi(ymax)] (phi is
+ * monotone in y, also in floating point), and the cosine's range there is
+ * its ends' values, or 1 or -1 where the interval (widened for rounding)
+ * holds a crest or trough; at least 2 pi wide, the whole [-eta0, eta0];
+ * (2) within e(y) = c (y - ymin)(ymax - y) + pad of the chord line L(y) =
+ * za + (y - ymin) sl between its values at ymin and ymax (linear
+ * interpolation's error, |z_s''| <= eta0 ky^2 = 2 c); pad covers the
+ * rounding of the phases (to 1e-14 of them: long wave times), cosines, the
+ * line and the tests, 1e-9 eta0 at least.  plain: nothing bounded. */
+typedef struct {
+  double zlo, zhi;                 /* (1) */
+  double ymin, ymax, za, sl, c, pad; /* (2) */
+} wave_band;
+
+static void surface_band(const surface *s, const tds_pt *p, size_t n, int plain, wave_band *wb)
+{
+  const double e = s->eta0, pad = 1e-12 * e;
+  wb->zlo = -e - pad, wb->zhi = e + pad;
+  wb->ymin = wb->ymax = wb->za = wb->sl = wb->c = 0, wb->pad = INFINITY;
+  if (plain)
+    wb->zlo = -INFINITY, wb->zhi = INFINITY;
+  if (n == 0 || plain)
+    return;
+  double lo4[4], hi4[4]; /* (four running extremes: the chains overlap) */
+  for (int q = 0; q < 4; q++)
+    lo4[q] = hi4[q] = p[0].y;
+  size_t j = 1;
+  for (; j + 4 <= n; j += 4)
+    for (int q = 0; q < 4; q++) {
+      const double y = p[j + (size_t)q].y;
+      lo4[q] = y < lo4[q] ? y : lo4[q];
+      hi4[q] = y > hi4[q] ? y : hi4[q];
+    }
+  for (; j < n; j++) {
+    lo4[0] = p[j].y < lo4[0] ? p[j].y : lo4[0];
+    hi4[0] = p[j].y > hi4[0] ? p[j].y : hi4[0];
+  }
+  double ymin = lo4[0], ymax = hi4[0];
+  for (int q = 1; q < 4; q++) {
+    ymin = lo4[q] < ymin ? lo4[q] : ymin;
+    ymax = hi4[q] > ymax ? hi4[q] : ymax;
+  }
+  const double ta = s->phi0 + s->ky * ymin, tb = s->phi0 + s->ky * ymax;
+  const double ca = cos(ta), cb = cos(tb), dy = ymax - ymin;
+  wb->ymin = ymin, wb->ymax = ymax, wb->za = -e * ca;
+  wb->sl = dy > 0 ? (-e * cb - -e * ca) / dy : 0.0;
+  wb->c = 0.5 * e * s->ky * s->ky;
+  wb->pad = e * (1e-9 + 1e-14 * (fabs(ta) + fabs(tb)));
+  double a = ta, b = tb;
+  if (a > b) {
+    double t = a;
+    a = b, b = t;
+  }
+  if (!(b - a < 6.0)) /* (under 2 pi with room) */
+    return;
+  const double two_pi = 2 * TDS_PI, wid = 1e-9 + 1e-14 * (fabs(a) + fabs(b)); /* (rounding of the tests) */
+  const double lo = a - wid, hi = b + wid;
+  double cmax = ca > cb ? ca : cb, cmin = ca < cb ? ca : cb;
+  if (ceil(lo / two_pi) * two_pi <= hi) /* a crest of cos inside */
+    cmax = 1;
+  if (ceil((lo - TDS_PI) / two_pi) * two_pi + TDS_PI <= hi) /* a trough */
+    cmin = -1;
+  wb->zlo = -e * cmax - pad, wb->zhi = -e * cmin + pad;
+}
+
 /* Under the wave: f of the loop's points p[0 .. m-1] as clip_loop defines
- * it (z - zhi above the band [zlo, zhi]: wet; z - zlo below it: dry; fval
- * in it: the surface evaluated only there), the wet bits (f > 0) into
- * w->lww, and in *bad whether some edge a -> b may need the sample walk:
+ * it (z - zhi above the band [zlo, zhi] of surface_band: wet; z - zlo below
+ * it: dry; in it d - e or d + e beyond the chord line's bound e: wet, dry;
+ * fval for the rest: the surface evaluated only there, those points' bits
+ * in w->lwi), the wet bits (f > 0) into w->lww, and in *bad whether some edge a -> b may need the sample walk:
  * more than one sample (edge_samples' test) and not wholly below or above
  * the band.  In vector lanes, each the scalar operations: the same f, bits
  * and answer.  Returns the count of wet points, -1 out of memory. */
 static long wave_bits(tds_wetted_ws *w, const tds_pt *p, double *restrict f, size_t m,
-                      const surface *s, double zlo, double zhi, int *bad)
+                      const surface *s, const wave_band *wb, int *bad)
 {
+  const double zlo = wb->zlo, zhi = wb->zhi;
   const size_t nw = (m + 63) / 64;
   if (wet_words(w, nw) != TDS_OK)
     return -1;
@@ -2182,12 +2254,24 @@ static long wave_bits(tds_wetted_ws *w, const tds_pt *p, double *restrict f, siz
       const int out = ((z < zlo) & (z1 < zlo)) | ((z > zhi) & (z1 > zhi));
       bd |= !(fabs(ky * (p[j1].y - p[j].y)) * 2.0 < 1) & !out;
     }
+    uint64_t ev = 0; /* (the points whose f is fval) */
     for (uint64_t b = inb; b; b &= b - 1) { /* the points in the band */
       const unsigned q = (unsigned)__builtin_ctzll(b);
-      f[k0 + q] = fval(s, p[k0 + q]);
-      wet |= (uint64_t)(f[k0 + q] > 0) << q;
+      const double y = p[k0 + q].y, z = p[k0 + q].z;
+      const double d = z - (wb->za + (y - wb->ymin) * wb->sl);
+      const double e = wb->c * (y - wb->ymin) * (wb->ymax - y) + wb->pad;
+      if (d > e) /* (beyond the chord line's bound: wet) */
+        f[k0 + q] = d - e, wet |= (uint64_t)1 << q;
+      else if (d < -e) /* (dry) */
+        f[k0 + q] = d + e;
+      else {
+        f[k0 + q] = fval(s, p[k0 + q]);
+        wet |= (uint64_t)(f[k0 + q] > 0) << q;
+        ev |= (uint64_t)1 << q;
+      }
     }
     w->lww[wd] = wet;
+    w->lwi[wd] = ev;
     nwet += __builtin_popcountll(wet);
   }
   for (int q = 0; q < VN; q++)
@@ -2219,9 +2303,9 @@ static size_t next_offset(const uint64_t *bits, size_t m, size_t s0, size_t from
  * and out of its last (ty[b] of every edge a -> b with a wet end).  Wet
  * as wave_bits or calm_bits found it (f > 0, or z > 0 in calm water); the intercepts
  * from fval at both ends, as the wave's sample walk takes them (wave_bits'
- * f where it is fval: in the band [zlo, zhi]; f NULL in calm water). */
+ * f where it is fval, its bits w->lwi; f NULL in calm water). */
 static int clip_runs(tds_wetted_ws *w, const tds_pt *p, const unsigned char *ty, size_t m,
-                     size_t s0, const surface *s, const double *f, double zlo, double zhi)
+                     size_t s0, const surface *s, const double *f)
 {
   int ok = 1;
   GROW(w->ap, w->acap, w->an + 2 * m, ok);
@@ -2232,7 +2316,7 @@ static int clip_runs(tds_wetted_ws *w, const tds_pt *p, const unsigned char *ty,
    * dry points o - 1 and e, found from the wet bits */
   const uint64_t *wet = w->lww;
 #define AT(o) ((o) < m - s0 ? s0 + (o) : s0 + (o) - m)
-#define FV(j) (f && !(p[j].z > zhi) && !(p[j].z < zlo) ? f[j] : fval(s, p[j]))
+#define FV(j) (f && (w->lwi[(j) / 64] >> (j) % 64 & 1) ? f[j] : fval(s, p[j]))
   size_t o = 1;
   for (;;) {
     o = next_offset(wet, m, s0, o, 1);
@@ -2266,55 +2350,6 @@ static int clip_runs(tds_wetted_ws *w, const tds_pt *p, const unsigned char *ty,
   return TDS_OK;
 }
 
-/* A range [zlo, zhi] holding the wave surface z_s(y) = -eta0 cos(phi0 +
- * ky y) as evaluated at every y of p[0 .. n-1], padded for rounding: the
- * phases run over [phi(ymin), phi(ymax)] (phi is monotone in y, also in
- * floating point), and the cosine's range there is its ends' values, or 1
- * or -1 where the interval (widened for rounding) holds a crest or trough;
- * at least 2 pi wide, the whole [-eta0, eta0]. */
-static void surface_band(const surface *s, const tds_pt *p, size_t n, double *zlo, double *zhi)
-{
-  const double e = s->eta0, pad = 1e-12 * e;
-  *zlo = -e - pad, *zhi = e + pad;
-  if (n == 0)
-    return;
-  double lo4[4], hi4[4]; /* (four running extremes: the chains overlap) */
-  for (int q = 0; q < 4; q++)
-    lo4[q] = hi4[q] = p[0].y;
-  size_t j = 1;
-  for (; j + 4 <= n; j += 4)
-    for (int q = 0; q < 4; q++) {
-      const double y = p[j + (size_t)q].y;
-      lo4[q] = y < lo4[q] ? y : lo4[q];
-      hi4[q] = y > hi4[q] ? y : hi4[q];
-    }
-  for (; j < n; j++) {
-    lo4[0] = p[j].y < lo4[0] ? p[j].y : lo4[0];
-    hi4[0] = p[j].y > hi4[0] ? p[j].y : hi4[0];
-  }
-  double ymin = lo4[0], ymax = hi4[0];
-  for (int q = 1; q < 4; q++) {
-    ymin = lo4[q] < ymin ? lo4[q] : ymin;
-    ymax = hi4[q] > ymax ? hi4[q] : ymax;
-  }
-  double a = s->phi0 + s->ky * ymin, b = s->phi0 + s->ky * ymax;
-  if (a > b) {
-    double t = a;
-    a = b, b = t;
-  }
-  if (!(b - a < 6.0)) /* (under 2 pi with room) */
-    return;
-  const double two_pi = 2 * TDS_PI, wid = 1e-9 + 1e-14 * (fabs(a) + fabs(b)); /* (rounding of the tests) */
-  const double lo = a - wid, hi = b + wid;
-  double ca = cos(a), cb = cos(b);
-  double cmax = ca > cb ? ca : cb, cmin = ca < cb ? ca : cb;
-  if (ceil(lo / two_pi) * two_pi <= hi) /* a crest of cos inside */
-    cmax = 1;
-  if (ceil((lo - TDS_PI) / two_pi) * two_pi + TDS_PI <= hi) /* a trough */
-    cmin = -1;
-  *zlo = -e * cmax - pad, *zhi = -e * cmin + pad;
-}
-
 /* Clip loop l into wet arcs appended to w->arcs. */
 static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
 {
@@ -2336,7 +2371,7 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
     if ((size_t)nwet == m) /* submerged: the whole loop is one closed piece */
       return closed_piece(w, p, ty, m, rot);
     size_t s0 = find_bit(w->lww, rot, m, 0);
-    return clip_runs(w, p, ty, m, s0 < m ? s0 : find_bit(w->lww, 0, rot, 0), s, NULL, 0, 0);
+    return clip_runs(w, p, ty, m, s0 < m ? s0 : find_bit(w->lww, 0, rot, 0), s, NULL);
   }
   /* Under the wave the surface at these points lies in [zlo, zhi]
    * (surface_band): a point deeper than zhi is wet and one higher than zlo
@@ -2344,11 +2379,10 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
    * is asked of a vertex's f below); the surface is evaluated for the
    * points between, and the intercepts take exact values at both ends
    * (fval again). */
-  double zlo = -INFINITY, zhi = INFINITY;
-  if (!w->opts.plain_clip)
-    surface_band(s, p, m, &zlo, &zhi);
+  wave_band band;
+  surface_band(s, p, m, w->opts.plain_clip, &band);
   int bad = 0;
-  const long nw = wave_bits(w, p, f, m, s, zlo, zhi, &bad);
+  const long nw = wave_bits(w, p, f, m, s, &band, &bad);
   if (nw < 0)
     return TDS_ENOMEM;
   const size_t nwet = (size_t)nw;
@@ -2363,7 +2397,7 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
    * its ends: they change nothing in the walk below, e.g. a dry deck edge
    * across the section): the runs */
   if (nwet < m && !w->opts.plain_clip && !bad)
-    return clip_runs(w, p, ty, m, s0, s, f, zlo, zhi);
+    return clip_runs(w, p, ty, m, s0, s, f);
   int in = 0; /* inside an open arc */
   /* Wave: each edge is sampled so that no crest or trough between two
    * contour points is missed (a deck edge is one long segment); the walk
