@@ -93,7 +93,7 @@ struct tds_wetted_ws {
   tds_wetted_info *info;
   /* scratch */
   tds_pt *lp; /* loop points */
-  double *lf; /* their height above the surface, f = z - z_s(y) */
+  double *lf; /* their f = z - z_s(y), where wave_bits evaluated it */
   uint64_t *lww;      /* clip_loop: the wet points as bits, */
   uint64_t *lwi;      /* and the points whose f is fval (wave_bits) */
   size_t lwcap;       /* (words) */
@@ -2080,7 +2080,6 @@ static inline vnd vn_set(double x)
     v[q] = x;
   return v;
 }
-static inline void vn_store(double *p, vnd v) { memcpy(p, &v, sizeof v); }
 /* the y and the z of points p[0 .. VN-1] in lanes */
 static inline void vn_yz(const tds_pt *p, vnd *y, vnd *z)
 {
@@ -2136,6 +2135,43 @@ static long calm_bits(tds_wetted_ws *w, const tds_pt *p, size_t m)
   return nwet;
 }
 
+/* The least and greatest y of p[0 .. n-1], n >= 1: running extremes over
+ * whole points in vector lanes (their z lanes unused), y < lo ? y : lo as
+ * minpd has it, two chains. */
+static void y_range(const tds_pt *p, size_t n, double *ymin, double *ymax)
+{
+#if defined(__SSE2__)
+  const size_t per = VN / 2; /* points a vector */
+  vnd lo[2], hi[2];
+  lo[0] = lo[1] = hi[0] = hi[1] = vn_set(p[0].y);
+  size_t j = 0;
+  for (; j + 2 * per <= n; j += 2 * per)
+    for (int c = 0; c < 2; c++) {
+      vnd v;
+      memcpy(&v, p + j + (size_t)c * per, sizeof v);
+#if VN == 4
+      lo[c] = __builtin_ia32_minpd256(v, lo[c]), hi[c] = __builtin_ia32_maxpd256(v, hi[c]);
+#else
+      lo[c] = __builtin_ia32_minpd(v, lo[c]), hi[c] = __builtin_ia32_maxpd(v, hi[c]);
+#endif
+    }
+  double a = p[0].y, b = p[0].y;
+  for (int c = 0; c < 2; c++)
+    for (size_t q = 0; q < (size_t)VN; q += 2) {
+      a = lo[c][q] < a ? lo[c][q] : a;
+      b = hi[c][q] > b ? hi[c][q] : b;
+    }
+#else
+  double a = p[0].y, b = p[0].y;
+  size_t j = 1;
+#endif
+  for (; j < n; j++) {
+    a = p[j].y < a ? p[j].y : a;
+    b = p[j].y > b ? p[j].y : b;
+  }
+  *ymin = a, *ymax = b;
+}
+
 /* Where the wave surface z_s(y) = -eta0 cos(phi0 + ky y) can be at a
  * loop's points p[0 .. n-1], as evaluated there, padded for rounding:
  * (1) in [zlo, zhi]: the phases run over [phi(ymin), phi(ymax)] (phi is
@@ -2161,25 +2197,8 @@ static void surface_band(const surface *s, const tds_pt *p, size_t n, int plain,
     wb->zlo = -INFINITY, wb->zhi = INFINITY;
   if (n == 0 || plain)
     return;
-  double lo4[4], hi4[4]; /* (four running extremes: the chains overlap) */
-  for (int q = 0; q < 4; q++)
-    lo4[q] = hi4[q] = p[0].y;
-  size_t j = 1;
-  for (; j + 4 <= n; j += 4)
-    for (int q = 0; q < 4; q++) {
-      const double y = p[j + (size_t)q].y;
-      lo4[q] = y < lo4[q] ? y : lo4[q];
-      hi4[q] = y > hi4[q] ? y : hi4[q];
-    }
-  for (; j < n; j++) {
-    lo4[0] = p[j].y < lo4[0] ? p[j].y : lo4[0];
-    hi4[0] = p[j].y > hi4[0] ? p[j].y : hi4[0];
-  }
-  double ymin = lo4[0], ymax = hi4[0];
-  for (int q = 1; q < 4; q++) {
-    ymin = lo4[q] < ymin ? lo4[q] : ymin;
-    ymax = hi4[q] > ymax ? hi4[q] : ymax;
-  }
+  double ymin, ymax;
+  y_range(p, n, &ymin, &ymax);
   const double ta = s->phi0 + s->ky * ymin, tb = s->phi0 + s->ky * ymax;
   const double ca = cos(ta), cb = cos(tb), dy = ymax - ymin;
   wb->ymin = ymin, wb->ymax = ymax, wb->za = -e * ca;
@@ -2203,14 +2222,15 @@ static void surface_band(const surface *s, const tds_pt *p, size_t n, int plain,
   wb->zlo = -e * cmax - pad, wb->zhi = -e * cmin + pad;
 }
 
-/* Under the wave: f of the loop's points p[0 .. m-1] as clip_loop defines
- * it (z - zhi above the band [zlo, zhi] of surface_band: wet; z - zlo below
- * it: dry; in it d - e or d + e beyond the chord line's bound e: wet, dry;
- * fval for the rest: the surface evaluated only there, those points' bits
- * in w->lwi), the wet bits (f > 0) into w->lww, and in *bad whether some edge a -> b may need the sample walk:
- * more than one sample (edge_samples' test) and not wholly below or above
- * the band.  In vector lanes, each the scalar operations: the same f, bits
- * and answer.  Returns the count of wet points, -1 out of memory. */
+/* Under the wave: the loop's points p[0 .. m-1] wet or dry (f > 0 or not,
+ * f = fval) as bits in w->lww: deeper than zhi of surface_band wet, higher
+ * than zlo dry; in [zlo, zhi] beyond the chord line's bound e on either
+ * side wet or dry; fval for the rest, the surface evaluated only there,
+ * into f, those points' bits in w->lwi.  And in *bad whether some edge
+ * a -> b may need the sample walk: more than one sample (edge_samples'
+ * test) and not wholly below or above the band.  In vector lanes, each the
+ * scalar operations: the same bits and answer.  Returns the count of wet
+ * points, -1 out of memory. */
 static long wave_bits(tds_wetted_ws *w, const tds_pt *p, double *restrict f, size_t m,
                       const surface *s, const wave_band *wb, int *bad)
 {
@@ -2236,7 +2256,6 @@ static long wave_bits(tds_wetted_ws *w, const tds_pt *p, double *restrict f, siz
       vn_yz(p + j, &y, &z);
       vn_yz(p + j + 1, &y1, &z1);
       const vnl hi = z > HI, lo = z < LO, hi1 = z1 > HI, lo1 = z1 < LO;
-      vn_store(f + j, (vnd)(((vnl)(z - HI) & hi) | ((vnl)(z - LO) & ~hi)));
       wet |= (uint64_t)vn_mask(hi) << k; /* (z > zhi: z - zhi > 0) */
       inb |= (uint64_t)vn_mask(~(hi | lo)) << k;
       const vnd sp = (vnd)((vnl)(KY * (y1 - y)) & ABS) * TWO;
@@ -2246,10 +2265,8 @@ static long wave_bits(tds_wetted_ws *w, const tds_pt *p, double *restrict f, siz
       const size_t j = k0 + k, j1 = j + 1 < m ? j + 1 : 0;
       const double z = p[j].z, z1 = p[j1].z;
       if (z > zhi)
-        f[j] = z - zhi, wet |= (uint64_t)1 << k;
-      else if (z < zlo)
-        f[j] = z - zlo;
-      else
+        wet |= (uint64_t)1 << k;
+      else if (!(z < zlo))
         inb |= (uint64_t)1 << k;
       const int out = ((z < zlo) & (z1 < zlo)) | ((z > zhi) & (z1 > zhi));
       bd |= !(fabs(ky * (p[j1].y - p[j].y)) * 2.0 < 1) & !out;
@@ -2261,10 +2278,8 @@ static long wave_bits(tds_wetted_ws *w, const tds_pt *p, double *restrict f, siz
       const double d = z - (wb->za + (y - wb->ymin) * wb->sl);
       const double e = wb->c * (y - wb->ymin) * (wb->ymax - y) + wb->pad;
       if (d > e) /* (beyond the chord line's bound: wet) */
-        f[k0 + q] = d - e, wet |= (uint64_t)1 << q;
-      else if (d < -e) /* (dry) */
-        f[k0 + q] = d + e;
-      else {
+        wet |= (uint64_t)1 << q;
+      else if (!(d < -e)) { /* (not beyond it on the dry side either) */
         f[k0 + q] = fval(s, p[k0 + q]);
         wet |= (uint64_t)(f[k0 + q] > 0) << q;
         ev |= (uint64_t)1 << q;
@@ -2399,6 +2414,8 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
   if (nwet < m && !w->opts.plain_clip && !bad)
     return clip_runs(w, p, ty, m, s0, s, f);
   int in = 0; /* inside an open arc */
+  /* (a vertex's f: its sign, all the walk asks of it, from its wet bit) */
+#define FW(j) ((w->lww[(j) / 64] >> (j) % 64 & 1) ? 1.0 : -1.0)
   /* Wave: each edge is sampled so that no crest or trough between two
    * contour points is missed (a deck edge is one long segment); the walk
    * starts at a dry sample, which may lie inside an edge. */
@@ -2426,7 +2443,7 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
   int ns = edge_samples(s, p[e], p[e1]);
   size_t k = k0;
   tds_pt q0 = k == (size_t)ns ? p[e1] : edge_point(p[e], p[e1], (double)k / ns);
-  double f0 = k == (size_t)ns ? f[e1] : fval(s, q0);
+  double f0 = k == (size_t)ns ? FW(e1) : fval(s, q0);
   size_t guard = 0;
   do {
     if (k == (size_t)ns) { /* on to the next edge: its sample 0 is this vertex */
@@ -2437,7 +2454,7 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
     k++;
     int vert = k == (size_t)ns;
     tds_pt q1 = vert ? p[e1] : edge_point(p[e], p[e1], (double)k / ns);
-    double f1 = vert ? f[e1] : fval(s, q1);
+    double f1 = vert ? FW(e1) : fval(s, q1);
     int w0 = f0 > 0, w1 = f1 > 0;
     if (w0 != w1) {
       tds_pt x = intercept(s, q0, q1, fval(s, q0), fval(s, q1));
@@ -2461,6 +2478,7 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
       return TDS_ENOMEM;
     q0 = q1, f0 = f1;
   } while (!(e == e0 && k == k0) && ++guard <= 64 * m + 64);
+#undef FW
   return TDS_OK;
 }
 
