@@ -95,7 +95,8 @@ struct tds_wetted_ws {
   tds_pt *lp; /* loop points */
   double *lf; /* their f = z - z_s(y), where wave_bits evaluated it */
   uint64_t *lww;      /* clip_loop: the wet points as bits, */
-  uint64_t *lwi;      /* and the points whose f is fval (wave_bits) */
+  uint64_t *lwi;      /* and the points whose f is fval (wave_bits), */
+  uint64_t *lwh, *lwl; /* those above the band, below it (wave_bits) */
   size_t lwcap;       /* (words) */
   unsigned char *lt; /* type of the segment ending at each loop point */
   size_t ln, lcap;
@@ -629,6 +630,8 @@ void tds_wetted_ws_free(tds_wetted_ws *w)
   free(w->cz);
   free(w->lww);
   free(w->lwi);
+  free(w->lwh);
+  free(w->lwl);
   free(w->lt);
   free(w->ea);
   free(w->eb);
@@ -2098,10 +2101,12 @@ static inline void vn_yz(const tds_pt *p, vnd *y, vnd *z)
 static int wet_words(tds_wetted_ws *w, size_t nw)
 {
   if (nw > w->lwcap) {
-    size_t c = w->lwcap, c2 = w->lwcap;
+    size_t c = w->lwcap, c2 = w->lwcap, c3 = w->lwcap, c4 = w->lwcap;
     int ok = 1;
     GROW(w->lww, c, nw, ok);
     GROW(w->lwi, c2, nw, ok);
+    GROW(w->lwh, c3, nw, ok);
+    GROW(w->lwl, c4, nw, ok);
     if (!ok)
       return TDS_ENOMEM;
     w->lwcap = nw;
@@ -2238,40 +2243,26 @@ static long wave_bits(tds_wetted_ws *w, const tds_pt *p, double *restrict f, siz
   const size_t nw = (m + 63) / 64;
   if (wet_words(w, nw) != TDS_OK)
     return -1;
-  const double ky = s->ky;
-  const vnd LO = vn_set(zlo), HI = vn_set(zhi), KY = vn_set(ky), TWO = vn_set(2.0),
-            ONE = vn_set(1.0);
-  vnl ABS, bv;
-  for (int q = 0; q < VN; q++)
-    ABS[q] = 0x7fffffffffffffffLL, bv[q] = 0;
-  int bd = 0;
+  uint64_t *restrict H = w->lwh, *restrict L = w->lwl; /* z > zhi, z < zlo */
+  const vnd LO = vn_set(zlo), HI = vn_set(zhi);
   long nwet = 0;
   for (size_t wd = 0; wd < nw; wd++) {
     const size_t k0 = 64 * wd, nk = m - k0 < 64 ? m - k0 : 64;
-    uint64_t wet = 0, inb = 0;
+    uint64_t hw = 0, lw = 0;
     size_t k = 0;
-    for (; k + VN <= nk && k0 + k + VN < m; k += VN) { /* points j .., edges j -> j+1 .. */
-      const size_t j = k0 + k;
-      vnd y, z, y1, z1;
-      vn_yz(p + j, &y, &z);
-      vn_yz(p + j + 1, &y1, &z1);
-      const vnl hi = z > HI, lo = z < LO, hi1 = z1 > HI, lo1 = z1 < LO;
-      wet |= (uint64_t)vn_mask(hi) << k; /* (z > zhi: z - zhi > 0) */
-      inb |= (uint64_t)vn_mask(~(hi | lo)) << k;
-      const vnd sp = (vnd)((vnl)(KY * (y1 - y)) & ABS) * TWO;
-      bv |= ~(sp < ONE) & ~((lo & lo1) | (hi & hi1));
+    for (; k + VN <= nk; k += VN) {
+      vnd y, z;
+      vn_yz(p + k0 + k, &y, &z);
+      hw |= (uint64_t)vn_mask(z > HI) << k;
+      lw |= (uint64_t)vn_mask(z < LO) << k;
     }
-    for (; k < nk; k++) { /* the rest, with the closing edge m-1 -> 0 */
-      const size_t j = k0 + k, j1 = j + 1 < m ? j + 1 : 0;
-      const double z = p[j].z, z1 = p[j1].z;
-      if (z > zhi)
-        wet |= (uint64_t)1 << k;
-      else if (!(z < zlo))
-        inb |= (uint64_t)1 << k;
-      const int out = ((z < zlo) & (z1 < zlo)) | ((z > zhi) & (z1 > zhi));
-      bd |= !(fabs(ky * (p[j1].y - p[j].y)) * 2.0 < 1) & !out;
+    for (; k < nk; k++) {
+      hw |= (uint64_t)(p[k0 + k].z > zhi) << k;
+      lw |= (uint64_t)(p[k0 + k].z < zlo) << k;
     }
-    uint64_t ev = 0; /* (the points whose f is fval) */
+    H[wd] = hw, L[wd] = lw;
+    const uint64_t inb = ~(hw | lw) & (nk < 64 ? ((uint64_t)1 << nk) - 1 : ~(uint64_t)0);
+    uint64_t wet = hw, ev = 0; /* (z > zhi: z - zhi > 0; ev: the points whose f is fval) */
     for (uint64_t b = inb; b; b &= b - 1) { /* the points in the band */
       const unsigned q = (unsigned)__builtin_ctzll(b);
       const double y = p[k0 + q].y, z = p[k0 + q].z;
@@ -2289,8 +2280,20 @@ static long wave_bits(tds_wetted_ws *w, const tds_pt *p, double *restrict f, siz
     w->lwi[wd] = ev;
     nwet += __builtin_popcountll(wet);
   }
-  for (int q = 0; q < VN; q++)
-    bd |= bv[q] != 0;
+  /* the edges j -> j+1 (m-1 -> 0) not wholly above or below the band, from
+   * the bits of both ends (few: those at the surface), and their samples */
+  int bd = 0;
+  for (size_t wd = 0; wd < nw && !bd; wd++) {
+    const size_t k0 = 64 * wd, nk = m - k0 < 64 ? m - k0 : 64;
+    const size_t pn = k0 + nk == m ? 0 : k0 + nk; /* the point after the word's last */
+    const uint64_t hn = H[wd] >> 1 | (H[pn / 64] >> pn % 64 & 1) << (nk - 1);
+    const uint64_t ln = L[wd] >> 1 | (L[pn / 64] >> pn % 64 & 1) << (nk - 1);
+    uint64_t e = ~((H[wd] & hn) | (L[wd] & ln)) & (nk < 64 ? ((uint64_t)1 << nk) - 1 : ~(uint64_t)0);
+    for (; e && !bd; e &= e - 1) {
+      const size_t j = k0 + (size_t)__builtin_ctzll(e), j1 = j + 1 < m ? j + 1 : 0;
+      bd = !(fabs(s->ky * (p[j1].y - p[j].y)) * 2.0 < 1);
+    }
+  }
   *bad = bd;
   return nwet;
 }
