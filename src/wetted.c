@@ -86,6 +86,7 @@ struct tds_wetted_ws {
   int aft_cap;          /* the aft cap the fan (C', last+k, last+k+1), C' = nring ng + 1,
                          * last = (nring-1) ng, at triangles 2 (nring-1) ng + 2k + 1 */
   /* per attitude */
+  double cmu, smu; /* cos and sin of the wave's heading (set_heading) */
   tds_frame f;
   double N[3];
   /* results */
@@ -665,7 +666,9 @@ static double surf_z(const surface *s, double y)
   return s->wave ? -s->eta0 * cos(s->phi0 + s->ky * y) : 0.0;
 }
 
-static void surface_at(surface *s, const tds_wave *wave, double x1, double t)
+/* (cmu, smu: cos and sin of the heading, once a call: set_heading) */
+static void surface_at(surface *s, const tds_wave *wave, double cmu, double smu, double x1,
+                       double t)
 {
   if (!wave || wave->amplitude == 0) {
     s->wave = 0;
@@ -675,8 +678,8 @@ static void surface_at(surface *s, const tds_wave *wave, double x1, double t)
   /* η = η0 cos(ω_e t - K0 x1 cos μ + K0 sin μ y), z_s = -η (wave.h) */
   s->wave = 1;
   s->eta0 = wave->amplitude;
-  s->phi0 = wave->omega_e * t - wave->k * x1 * cos(wave->heading);
-  double sm = sin(wave->heading);
+  s->phi0 = wave->omega_e * t - wave->k * x1 * cmu;
+  const double sm = smu;
   s->ky = fabs(sm) < 1e-15 ? 0.0 : wave->k * sm; /* exactly level across in head and
                                                   * following seas (sin π = 1.2e-16) */
 }
@@ -2927,7 +2930,7 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
   /* symbolic perturbation: the plane moved towards midship */
   int tie = ((c / (w->N[0] != 0 ? w->N[0] : 1)) > w->xmid) == (w->N[0] >= 0);
   surface s;
-  surface_at(&s, wave, x1, t);
+  surface_at(&s, wave, w->cmu, w->smu, x1, t);
   unsigned flags = s.wave ? TDS_SEC_WAVE : 0;
   w->lrot = 0; /* (single_loop's loop may start elsewhere) */
   memset(info, 0, sizeof *info);
@@ -3172,6 +3175,12 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
   return TDS_OK;
 }
 
+static void set_heading(tds_wetted_ws *w, const tds_wave *wave)
+{
+  w->cmu = wave ? cos(wave->heading) : 0.0;
+  w->smu = wave ? sin(wave->heading) : 0.0;
+}
+
 static int check_input(const double xi[6], const tds_wave *wave, double t, tds_error *err)
 {
   for (int k = 0; k < 6; k++)
@@ -3205,6 +3214,7 @@ int tds_wetted_sections(tds_wetted_ws *w, const double xi[6], const tds_wave *wa
   if (rc != TDS_OK)
     return rc;
   new_attitude(w, xi);
+  set_heading(w, wave);
   for (size_t i = 0; i < w->nsec; i++) {
     double c = w->N[0] * w->xsec[i]; /* N'.X^{P_i'}, X^{P_i'} = (x_i', 0, 0) (4.2) */
     w->sec[i].index = i + 1;
@@ -3239,6 +3249,7 @@ int tds_wetted_cut(tds_wetted_ws *w, const double xi[6], const tds_wave *wave, d
   if (!isfinite(x1))
     return tds_error_set(err, TDS_EINVAL, "wetted: plane position is not finite");
   new_attitude(w, xi);
+  set_heading(w, wave);
   tds_wetted_info tmp;
   out->index = 0;
   int save = w->opts.hydro;
