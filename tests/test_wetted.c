@@ -571,6 +571,68 @@ static int read_tableB1(rowB1 *r)
   return n;
 }
 
+/* The wave intercepts on sloping walls: the box heeled 10 and 20 degrees
+ * in beam and oblique seas at four instants, the wave 0.8 B long and 0.29 m
+ * high, so that an edge spans a good part of a radian of phase.  Each
+ * contour's two ends lie on the wave surface (by construction) and on one
+ * of the heeled side walls, the lines through its corners moved by the
+ * attitude's frame: a root found short of the crossing leaves the wall
+ * (one Newton step from the secant's point: 2e-10 m).  1e-12 m on a 5.3 m
+ * beam: the rounding of the coordinates (a few 1e-16 m) times the
+ * conditioning of a crossing at these angles, with room. */
+static void test_box_wave_heeled(const tds_hull *h)
+{
+  tds_wetted_ws *w = tds_wetted_ws_new(h);
+  if (!w)
+    return;
+  double worst = 0;
+  size_t ends = 0;
+  for (int c = 0; c < 16; c++) {
+    const double roll = c & 1 ? 20 : 10, head = c & 2 ? 135 : 90, t = 0.7 * (c >> 2);
+    double xi[6];
+    deg(xi, 0, 0, 0, roll, 0, 0);
+    tds_wave wv;
+    tds_error e;
+    const double K = 2 * TDS_PI / (0.8 * BOX_B);
+    tds_wave_init(&wv, 0.29, sqrt(9.81 * K), head * TDS_DEG, 0.4, 9.81, &e);
+    const tds_section *sec;
+    const tds_wetted_info *inf;
+    if (tds_wetted_sections(w, xi, &wv, t, &sec, NULL, &inf, &e) != TDS_OK)
+      return;
+    tds_frame f;
+    tds_attitude_frame(xi, &f);
+    for (size_t i = 0; i < tds_wetted_nsections(w); i++) {
+      const tds_section *s = &sec[i];
+      if (s->n < 3 || (s->flags & TDS_SEC_SUBMERGED))
+        continue;
+      /* the walls y' = -B/2, +B/2 from keel (x3' = kg) to deck (kg - D), in
+       * section coordinates (z = x3 - (kg - T)); roll alone keeps x1' */
+      double wl[2][2][2];
+      for (int sd = 0; sd < 2; sd++)
+        for (int v = 0; v < 2; v++) {
+          const double xb[3] = {0, sd ? BOX_B / 2 : -BOX_B / 2, v ? BOX_KG - BOX_D : BOX_KG};
+          double xs[3];
+          tds_frame_to_steady(&f, xb, xs);
+          wl[sd][v][0] = xs[1], wl[sd][v][1] = xs[2] - (BOX_KG - BOX_T);
+        }
+      for (int end = 0; end < 2; end++) {
+        const tds_pt q = s->p[end ? s->n - 1 : 0];
+        double dmin = INFINITY;
+        for (int sd = 0; sd < 2; sd++) {
+          const double ay = wl[sd][0][0], az = wl[sd][0][1], dy = wl[sd][1][0] - ay, dz = wl[sd][1][1] - az;
+          dmin = fmin(dmin, fabs(dy * (q.z - az) - dz * (q.y - ay)) / hypot(dy, dz));
+        }
+        worst = fmax(worst, dmin);
+        ends++;
+      }
+    }
+  }
+  check_true("wetted-box-440", ends >= 400 && worst < 1e-12,
+             "box heeled 10 and 20 deg in beam and oblique seas: %zu wave intercepts on the heeled side walls "
+             "within %.2g m", ends, worst);
+  tds_wetted_ws_free(w);
+}
+
 static void test_s60_tableB1(const tds_hull *h)
 {
   rowB1 tb[21];
@@ -1778,6 +1840,7 @@ int main(void)
     test_box_attitudes(box);
     test_box_submerged(box);
     test_box_wave(box);
+    test_box_wave_heeled(box);
   }
   tds_hull_free(box);
   tds_hull *s60 = load("hulls/series60.hull");
