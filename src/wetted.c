@@ -2681,13 +2681,15 @@ static size_t plain_points(const tds_pt *p, size_t n, double t2, double *restric
   return nw;
 }
 
-/* Merge near-duplicates and collapse zero-thickness spikes, in place.
- * Open contour: the first and last points (the intercepts) are kept.
+/* Merge near-duplicates and collapse zero-thickness spikes, from in[0 ..
+ * n-1] into p (in == p: in place; else not overlapping).  Open contour:
+ * the first and last points (the intercepts) are kept.
  * Where the last two points kept are the input's two before point i (the
  * point before was pushed without a pop, the one before that pushed),
  * plain_points' bits say which of the points from i on the common case
  * would push: such a run is kept wholesale. */
-static size_t clean(tds_wetted_ws *w, tds_pt *p, size_t n, double tol, int closed)
+static size_t clean(tds_wetted_ws *w, const tds_pt *in, tds_pt *p, size_t n, double tol,
+                    int closed)
 {
   double t2 = tol * tol;
   uint64_t pass[CLEAN_WORDS];
@@ -2701,19 +2703,19 @@ static size_t clean(tds_wetted_ws *w, tds_pt *p, size_t n, double tol, int close
       w->ccap = ok ? n + VN : 0;
     }
     if (ok) /* (else point by point: the same result) */
-      nb = 64 * plain_points(p, n, t2, w->cy, w->cz, pass);
+      nb = 64 * plain_points(in, n, t2, w->cy, w->cz, pass);
   }
   size_t m = 0;
   int a1 = 0, b1 = 0, b2 = 0; /* iteration i-1 pushed without a pop; i-1 pushed; i-2 pushed */
   for (size_t i = 0; i < n; i++) {
     if (a1 && b2 && i >= 2 && i - 2 < nb && (pass[(i - 2) / 64] >> ((i - 2) % 64) & 1)) {
       size_t r = find_bit(pass, i - 2, n - 2 < nb ? n - 2 : nb, 0) - (i - 2);
-      if (m != i) { /* (m < i: forwards; short runs, common after a drop, without a call) */
+      if (in != p || m != i) { /* (m < i: forwards; short runs without a call) */
         if (r <= 8)
           for (size_t k = 0; k < r; k++)
-            p[m + k] = p[i + k];
+            p[m + k] = in[i + k];
         else
-          memmove(p + m, p + i, r * sizeof *p);
+          memmove(p + m, in + i, r * sizeof *p);
       }
       m += r;
       i += r - 1;
@@ -2723,7 +2725,7 @@ static size_t clean(tds_wetted_ws *w, tds_pt *p, size_t n, double tol, int close
     const size_t m_in = m;
     b2 = b1;
     a1 = b1 = 0;
-    tds_pt q = p[i];
+    tds_pt q = in[i];
     int last = !closed && i == n - 1;
     if (m >= 2) {
       /* the common case in one go: q neither a duplicate of p[m-1] nor
@@ -3057,6 +3059,7 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
     return TDS_ENOMEM;
   const tds_pt *src = &w->ap[r->start];
   size_t n = r->n;
+  const tds_pt *cin = out->p; /* the contour to clean */
   if (!r->closed) {
     /* from the port (smaller y) intercept round the keel; intercepts closer
      * than tol (a piece that meets the surface in a point, below) in the
@@ -3066,7 +3069,7 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
       for (size_t i = 0; i < n; i++)
         out->p[i] = src[n - 1 - i];
     else
-      memcpy(out->p, src, n * sizeof *src);
+      cin = src; /* (cleaned straight from the arc) */
   } else {
     /* from the highest point, in the sense of a wet contour (negative
      * shoelace in (y, z down): port -> keel -> starboard) */
@@ -3098,13 +3101,13 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
     }
   }
   int closed = r->closed;
-  out->n = clean(w, out->p, n, tol, closed);
+  out->n = clean(w, cin, out->p, n, tol, closed);
   if (!closed && out->n >= 4 && dist2(out->p[0], out->p[out->n - 1]) <= tol * tol) {
     /* the piece meets the surface only in a point (a bulb under a stem of
      * zero breadth): a closed contour, like a submerged one */
     closed = 1;
     flags |= TDS_SEC_SUBMERGED;
-    out->n = clean(w, out->p, out->n - 1, tol, 1);
+    out->n = clean(w, out->p, out->p, out->n - 1, tol, 1);
   }
   if (out->n < 3) {
     set_dry(out, w->opts.hydro ? hyd : NULL, info, flags & TDS_SEC_WAVE);
