@@ -2556,6 +2556,26 @@ static void measure(const tds_pt *p, size_t n, double x, tds_section_props *pr, 
   const v2d zero = {0, 0}, z0 = {p[0].z, p[0].z};
   edge_sums e0 = {zero, zero, zero, zero, z0}, e1 = e0;
   size_t i = 0;
+#if VN == 4
+  { /* the same lanes in one register of four: edge i + k in lane k */
+    const vnd Z0 = vn_set(p[0].z), ZERO = vn_set(0.0);
+    vnd sa = ZERO, sy = ZERO, sz = ZERO, g = ZERO, zx = Z0;
+    for (; i + 5 <= n; i += 4) { /* edges i .. i+3 (points i .. i+4) */
+      vnd uy, uz, vy, vz;
+      vn_yz(p + i, &uy, &uz);
+      vn_yz(p + i + 1, &vy, &vz);
+      const vnd c = uy * vz - vy * uz, dy = uy - vy, dz = uz - vz;
+      sa += c, sy += (uy + vy) * c, sz += (uz + vz) * c;
+      g += __builtin_ia32_sqrtpd256(dy * dy + dz * dz);
+      zx = __builtin_ia32_maxpd256(uz, zx);
+    }
+    for (int k = 0; k < 2; k++) {
+      e0.sa[k] = sa[k], e0.sy[k] = sy[k], e0.sz[k] = sz[k], e0.g[k] = g[k], e0.zmax[k] = zx[k];
+      e1.sa[k] = sa[k + 2], e1.sy[k] = sy[k + 2], e1.sz[k] = sz[k + 2], e1.g[k] = g[k + 2];
+      e1.zmax[k] = zx[k + 2];
+    }
+  }
+#endif
   for (; i + 5 <= n; i += 4) { /* edges i .. i+3 (points i .. i+4) */
     v2d q0 = ld2(&p[i].y), q1 = ld2(&p[i + 1].y), q2 = ld2(&p[i + 2].y), q3 = ld2(&p[i + 3].y),
         q4 = ld2(&p[i + 4].y);
