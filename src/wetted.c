@@ -2081,10 +2081,11 @@ static inline unsigned vn_mask(vnl m) { return (unsigned)((m[0] & 1) | (m[1] & 2
 #endif
 static inline vnd vn_set(double x)
 {
-  vnd v;
-  for (int q = 0; q < VN; q++)
-    v[q] = x;
-  return v;
+#if VN == 4
+  return (vnd){x, x, x, x};
+#else
+  return (vnd){x, x};
+#endif
 }
 /* the y and the z of points p[0 .. VN-1] in lanes */
 static inline void vn_yz(const tds_pt *p, vnd *y, vnd *z)
