@@ -90,7 +90,12 @@
  * same points the walk would give.  When the sides of the vertices fall
  * at most once from + to - along every ring-to-ring column, the cut is
  * one loop and is walked without searching for others; otherwise every
- * cut triangle of the reachable ring intervals seeds a walk.
+ * cut triangle of the reachable ring intervals seeds a walk.  Under a wave
+ * the surface is evaluated only at the loop points that its bounds (the
+ * range it takes over the loop's phases, and linear interpolation's error
+ * about the chord between its values at the loop's extreme y) cannot
+ * place, and along the crossing edges (Halley's method: two or three
+ * evaluations an intercept).
  *
  * Memory.  tds_wetted_ws_new sizes every buffer for the hull; a call
  * allocates nothing unless an attitude needs more contour points than any
