@@ -2323,9 +2323,9 @@ static size_t next_offset(const uint64_t *bits, size_t m, size_t s0, size_t from
  * the intercept on the edge into the water, the wet run and the intercept
  * on the edge out, its segment types those of the edges into its points
  * and out of its last (ty[b] of every edge a -> b with a wet end).  Wet
- * as wave_bits or calm_bits found it (f > 0, or z > 0 in calm water); the intercepts
- * from fval at both ends, as the wave's sample walk takes them (wave_bits'
- * f where it is fval, its bits w->lwi; f NULL in calm water). */
+ * as wave_bits or calm_bits found it (f > 0, or z > 0 in calm water); the
+ * intercepts from fval at both ends, as the wave's sample walk takes them
+ * (wave_bits' f where it is fval, its bits w->lwi; f NULL in calm water). */
 static int clip_runs(tds_wetted_ws *w, const tds_pt *p, const unsigned char *ty, size_t m,
                      size_t s0, const surface *s, const double *f)
 {
@@ -2395,12 +2395,10 @@ static int clip_loop(tds_wetted_ws *w, size_t l, const surface *s)
     size_t s0 = find_bit(w->lww, rot, m, 0);
     return clip_runs(w, p, ty, m, s0 < m ? s0 : find_bit(w->lww, 0, rot, 0), s, NULL);
   }
-  /* Under the wave the surface at these points lies in [zlo, zhi]
-   * (surface_band): a point deeper than zhi is wet and one higher than zlo
-   * dry, and z - zhi or z - zlo stands in for the sign of its f (all that
-   * is asked of a vertex's f below); the surface is evaluated for the
-   * points between, and the intercepts take exact values at both ends
-   * (fval again). */
+  /* Under the wave: the points' wetness from the surface's bounds where
+   * they tell it (surface_band, wave_bits), the surface evaluated for the
+   * others; the intercepts take exact values at both ends (fval, or f
+   * where wave_bits evaluated it). */
   wave_band band;
   surface_band(s, p, m, w->opts.plain_clip, &band);
   int bad = 0;
@@ -2538,10 +2536,10 @@ static inline void edge_terms(edge_sums *e, v2d uy, v2d uz, v2d vy, v2d vz)
  * definitions: ends sorted by y, beam = chord between the ends, draught =
  * deepest point, girth = contour length, area and centroid closed by the
  * chord), in one pass: this is the hot path.  The open contour's edges
- * are summed in four interleaved lanes (edge i in lane i mod 4, two
- * vector registers of two, the same in every build), added pairwise at
- * the end, then the closing chord: the sums differ from one running sum
- * by rounding (a few ulp), not the maxima. */
+ * are summed in four interleaved lanes (edge i in lane i mod 4: one vector
+ * register of four in the AVX2 build, two of two in the baseline, the same
+ * sums), added pairwise at the end, then the closing chord: the sums
+ * differ from one running sum by rounding (a few ulp), not the maxima. */
 static void measure(const tds_pt *p, size_t n, double x, tds_section_props *pr, double open[3])
 {
   memset(pr, 0, sizeof *pr);
@@ -2659,7 +2657,6 @@ static int inline_point(tds_pt a, tds_pt b, tds_pt q, double tol)
   double cr = uy * vz - uz * vy, wy = q.y - a.y, wz = q.z - a.z;
   return cr * cr <= tol * tol * (wy * wy + wz * wz);
 }
-
 
 /* Bit j-2 of pass[] for each point j >= 2 that clean's common case
  * (below) pushes when the two before it are p[j-2] and p[j-1]: not a
