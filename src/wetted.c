@@ -3119,10 +3119,20 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
     }
   }
   int closed = r->closed;
-  out->n = clean(w, cin, out->p, n, tol, closed);
+  if (!closed && n >= 4 && dist2(src[0], src[n - 1]) <= tol * tol) {
+    /* the piece meets the surface only in a point, its intercepts one (a
+     * bulb under a stem of zero breadth, a transom's edge at a crest): a
+     * closed contour, like a submerged one, and cleaned as one, so that
+     * the spikes to that point collapse across the wrap (cleaned open,
+     * a fold of unequal arms left ends off the surface) */
+    closed = 1;
+    flags |= TDS_SEC_SUBMERGED;
+    out->n = clean(w, cin, out->p, n - 1, tol, 1);
+  } else {
+    out->n = clean(w, cin, out->p, n, tol, closed);
+  }
   if (!closed && out->n >= 4 && dist2(out->p[0], out->p[out->n - 1]) <= tol * tol) {
-    /* the piece meets the surface only in a point (a bulb under a stem of
-     * zero breadth): a closed contour, like a submerged one */
+    /* (ends the cleaning's spike collapse made one: the same) */
     closed = 1;
     flags |= TDS_SEC_SUBMERGED;
     out->n = clean(w, out->p, out->p, out->n - 1, tol, 1);
