@@ -32,8 +32,9 @@
  * the port and starboard points coincide) collapsed, also when the spike
  * reaches the surface and is split between the two ends; so consecutive
  * points are strictly distinct and no segment doubles back on itself.  A
- * piece that meets the surface only in a point (a bulb under such a stem)
- * is treated as submerged (below).
+ * piece that meets the surface only in a point (a bulb under such a stem,
+ * a transom's edge at a crest: its two intercepts one) is treated as
+ * submerged (below), and cleaned as a closed contour.
  *
  * Robustness (flags of section.h, never an error):
  *   TDS_SEC_DRY        nothing below the surface: n = 0, props zero (x set).
