@@ -1656,59 +1656,9 @@ static void test_plain_clip(const char *path)
  * whole loop under water, or a piece that meets the surface only in a
  * point, whose two intercepts then coincide and cannot tell port from
  * starboard), at attitudes to roll 30, pitch 20, yaw 24 degrees with heave
- * and sway, every third in a wave (8 headings, 4 lengths, 6 phases). */
-static void test_sense(const char *path)
-{
-  tds_hull *h = load(path);
-  tds_wetted_ws *w = h ? tds_wetted_ws_new(h) : NULL;
-  if (w) {
-    const double L = tds_hull_lpp(h);
-    size_t wet = 0, sub = 0, bad = 0;
-    char first[160] = "";
-    for (int a = 0; a < 600; a++) {
-      double xi[6];
-      deg(xi, 0, 0.003 * (a % 5 - 2), 0.004 * (a % 7 - 3), (a % 13 - 6) * 5.0, (a % 11 - 5) * 4.0,
-          (a % 9 - 4) * 6.0);
-      if (a >= 400)
-        xi[3] *= 0.3, xi[4] *= 0.2, xi[5] *= 0.3;
-      tds_wave wv;
-      tds_error e;
-      tds_wave_init(&wv, L / 50, sqrt(9.81 * 2 * TDS_PI / L) * (1 + 0.1 * (a % 4)), (a % 8) * 45 * TDS_DEG,
-                    0.1 * (a % 6), 9.81, &e);
-      const tds_section *sec;
-      if (tds_wetted_sections(w, xi, a % 3 == 0 ? &wv : NULL, 0.37 * a, &sec, NULL, NULL, &e) != TDS_OK) {
-        bad++;
-        continue;
-      }
-      for (size_t i = 0; i < tds_wetted_nsections(w); i++) {
-        const tds_section *s = &sec[i];
-        if (s->n < 3)
-          continue;
-        double t = 0;
-        for (size_t j = 0; j < s->n; j++) {
-          const tds_pt *u = &s->p[j], *v = &s->p[j + 1 < s->n ? j + 1 : 0];
-          t += u->y * v->z - v->y * u->z;
-        }
-        if (s->flags & TDS_SEC_SUBMERGED)
-          sub++;
-        else
-          wet++;
-        if (!(t < 0) && !bad++)
-          snprintf(first, sizeof first, ", first: attitude %d section %zu (flags %u)", a, i + 1, s->flags);
-      }
-    }
-    char id[64];
-    snprintf(id, sizeof id, "wetted-sense-%s", hull_tag(path));
-    check_true(id, bad == 0 && sub > 100 && wet > 1000,
-               "%s: every contour port -> keel -> starboard (negative shoelace): %zu wet, %zu closed, %zu "
-               "not%s", path, wet, sub, bad, first);
-  }
-  tds_wetted_ws_free(w);
-  tds_hull_free(h);
-}
-
-/* Steep waves (height to L/8 over lengths L/8 .. L, any heading, times to
- * 1e4 s) at attitudes to roll 35, pitch 15, yaw 30 degrees: every open
+ * and sway, every third in a wave (8 headings, 4 lengths, 6 phases).
+ * And in steep waves (height to L/8 over lengths L/8 .. L, any heading,
+ * times to 1e4 s) at attitudes to roll 35, pitch 15, yaw 30 degrees: every open
  * wetted contour ends on the wave surface (its intercepts; 1e-9 m: the
  * rounding of a phase of 5e4 rad is 1e-11), and every section's centroid
  * lies in the box of its contour and the surface above it.  A piece that
@@ -1716,64 +1666,106 @@ static void test_sense(const char *path)
  * open contour whose fold of unequal arms left its ends under water, its
  * area and centroid then closed along the surface from there (14 Series
  * 60 sections here, the centroid 0.3 m off). */
-static void test_ends(const char *path)
+static void test_contours(const char *path)
 {
   tds_hull *h = load(path);
   tds_wetted_ws *w = h ? tds_wetted_ws_new(h) : NULL;
   if (w) {
     const double L = tds_hull_lpp(h);
-    size_t open = 0, sub = 0, off = 0, outside = 0;
-    double worst = 0;
-    char first[160] = "";
-    for (int a = 0; a < 1500; a++) {
-      const unsigned u = 2654435761u * (unsigned)(a + 7);
-      const double r1 = ((u >> 8) % 1000) / 999.0 - 0.5, r2 = ((u >> 12) % 997) / 996.0 - 0.5,
-                   r3 = ((u >> 16) % 991) / 990.0 - 0.5;
-      double xi[6];
-      deg(xi, 0, 0.02 * r3, 0.005 * r1 * L, 70 * r1, 30 * r2, 60 * r3);
-      const double lam = L / (1 + 7 * ((u >> 20) % 8) / 7.0), t = 0.37 * a + (a % 7 == 0 ? 1e4 : 0);
-      tds_wave wv;
-      tds_error e;
-      tds_wave_init(&wv, lam / (8 + (u >> 24) % 20), sqrt(9.81 * 2 * TDS_PI / lam), ((u >> 4) % 360) * TDS_DEG,
-                    0.2 * (a % 5), 9.81, &e);
-      const tds_section *sec;
-      const tds_wetted_info *inf;
-      if (tds_wetted_sections(w, xi, &wv, t, &sec, NULL, &inf, &e) != TDS_OK)
-        continue;
-      for (size_t i = 0; i < tds_wetted_nsections(w); i++) {
-        const tds_section *s = &sec[i];
-        if (s->n < 3)
-          continue;
-        double y0 = INFINITY, y1 = -INFINITY, z0 = INFINITY, z1 = -INFINITY;
-        for (size_t j = 0; j < s->n; j++) {
-          y0 = fmin(y0, s->p[j].y), y1 = fmax(y1, s->p[j].y);
-          z0 = fmin(z0, s->p[j].z), z1 = fmax(z1, s->p[j].z);
-        }
-        const double pad = 1e-9, cy = inf[i].props.cy, cz = inf[i].props.cz;
-        int bad = !(cy >= y0 - pad && cy <= y1 + pad && cz >= z0 - 2 * wv.amplitude - pad && cz <= z1 + pad);
-        outside += bad;
-        if (s->flags & TDS_SEC_SUBMERGED) {
-          sub++;
-        } else {
-          open++;
-          for (int end = 0; end < 2; end++) {
-            const tds_pt q = s->p[end ? s->n - 1 : 0];
-            const double d = fabs(q.z + tds_wave_elevation(&wv, inf[i].x1, q.y, t));
-            worst = fmax(worst, d);
-            if (d > 1e-9)
-              off++, bad = 1;
-          }
-        }
-        if (bad && !first[0])
-          snprintf(first, sizeof first, ", first: attitude %d section %zu (flags %u)", a, i + 1, s->flags);
-      }
-    }
     char id[64];
-    snprintf(id, sizeof id, "wetted-ends-%s", hull_tag(path));
-    check_true(id, off == 0 && outside == 0 && open > 10000,
-               "%s, steep waves: %zu open contours end on the surface (worst %.2g m; %zu ends off), "
-               "%zu closed; %zu centroids outside their box%s",
-               path, open, worst, off, sub, outside, first);
+    {
+      size_t wet = 0, sub = 0, bad = 0;
+      char first[160] = "";
+      for (int a = 0; a < 600; a++) {
+        double xi[6];
+        deg(xi, 0, 0.003 * (a % 5 - 2), 0.004 * (a % 7 - 3), (a % 13 - 6) * 5.0, (a % 11 - 5) * 4.0,
+            (a % 9 - 4) * 6.0);
+        if (a >= 400)
+          xi[3] *= 0.3, xi[4] *= 0.2, xi[5] *= 0.3;
+        tds_wave wv;
+        tds_error e;
+        tds_wave_init(&wv, L / 50, sqrt(9.81 * 2 * TDS_PI / L) * (1 + 0.1 * (a % 4)), (a % 8) * 45 * TDS_DEG,
+                      0.1 * (a % 6), 9.81, &e);
+        const tds_section *sec;
+        if (tds_wetted_sections(w, xi, a % 3 == 0 ? &wv : NULL, 0.37 * a, &sec, NULL, NULL, &e) != TDS_OK) {
+          bad++;
+          continue;
+        }
+        for (size_t i = 0; i < tds_wetted_nsections(w); i++) {
+          const tds_section *s = &sec[i];
+          if (s->n < 3)
+            continue;
+          double t = 0;
+          for (size_t j = 0; j < s->n; j++) {
+            const tds_pt *u = &s->p[j], *v = &s->p[j + 1 < s->n ? j + 1 : 0];
+            t += u->y * v->z - v->y * u->z;
+          }
+          if (s->flags & TDS_SEC_SUBMERGED)
+            sub++;
+          else
+            wet++;
+          if (!(t < 0) && !bad++)
+            snprintf(first, sizeof first, ", first: attitude %d section %zu (flags %u)", a, i + 1, s->flags);
+        }
+      }
+      snprintf(id, sizeof id, "wetted-sense-%s", hull_tag(path));
+      check_true(id, bad == 0 && sub > 100 && wet > 1000,
+                 "%s: every contour port -> keel -> starboard (negative shoelace): %zu wet, %zu closed, %zu "
+                 "not%s", path, wet, sub, bad, first);
+    }
+    {
+      size_t open = 0, sub = 0, off = 0, outside = 0;
+      double worst = 0;
+      char first[160] = "";
+      for (int a = 0; a < 1500; a++) {
+        const unsigned u = 2654435761u * (unsigned)(a + 7);
+        const double r1 = ((u >> 8) % 1000) / 999.0 - 0.5, r2 = ((u >> 12) % 997) / 996.0 - 0.5,
+                     r3 = ((u >> 16) % 991) / 990.0 - 0.5;
+        double xi[6];
+        deg(xi, 0, 0.02 * r3, 0.005 * r1 * L, 70 * r1, 30 * r2, 60 * r3);
+        const double lam = L / (1 + 7 * ((u >> 20) % 8) / 7.0), t = 0.37 * a + (a % 7 == 0 ? 1e4 : 0);
+        tds_wave wv;
+        tds_error e;
+        tds_wave_init(&wv, lam / (8 + (u >> 24) % 20), sqrt(9.81 * 2 * TDS_PI / lam), ((u >> 4) % 360) * TDS_DEG,
+                      0.2 * (a % 5), 9.81, &e);
+        const tds_section *sec;
+        const tds_wetted_info *inf;
+        if (tds_wetted_sections(w, xi, &wv, t, &sec, NULL, &inf, &e) != TDS_OK)
+          continue;
+        for (size_t i = 0; i < tds_wetted_nsections(w); i++) {
+          const tds_section *s = &sec[i];
+          if (s->n < 3)
+            continue;
+          double y0 = INFINITY, y1 = -INFINITY, z0 = INFINITY, z1 = -INFINITY;
+          for (size_t j = 0; j < s->n; j++) {
+            y0 = fmin(y0, s->p[j].y), y1 = fmax(y1, s->p[j].y);
+            z0 = fmin(z0, s->p[j].z), z1 = fmax(z1, s->p[j].z);
+          }
+          const double pad = 1e-9, cy = inf[i].props.cy, cz = inf[i].props.cz;
+          int bad = !(cy >= y0 - pad && cy <= y1 + pad && cz >= z0 - 2 * wv.amplitude - pad && cz <= z1 + pad);
+          outside += bad;
+          if (s->flags & TDS_SEC_SUBMERGED) {
+            sub++;
+          } else {
+            open++;
+            for (int end = 0; end < 2; end++) {
+              const tds_pt q = s->p[end ? s->n - 1 : 0];
+              const double d = fabs(q.z + tds_wave_elevation(&wv, inf[i].x1, q.y, t));
+              worst = fmax(worst, d);
+              if (d > 1e-9)
+                off++, bad = 1;
+            }
+          }
+          if (bad && !first[0])
+            snprintf(first, sizeof first, ", first: attitude %d section %zu (flags %u)", a, i + 1, s->flags);
+        }
+      }
+      snprintf(id, sizeof id, "wetted-ends-%s", hull_tag(path));
+      check_true(id, off == 0 && outside == 0 && open > 10000,
+                 "%s, steep waves: %zu open contours end on the surface (worst %.2g m; %zu ends off), "
+                 "%zu closed; %zu centroids outside their box%s",
+                 path, open, worst, off, sub, outside, first);
+    }
   }
   tds_wetted_ws_free(w);
   tds_hull_free(h);
@@ -1946,12 +1938,9 @@ int main(void)
   test_plain_clean("hulls/box.hull");
   test_plain_clean("hulls/wigley.hull");
   test_plain_clean("hulls/series60.hull");
-  test_sense("hulls/box.hull");
-  test_sense("hulls/wigley.hull");
-  test_sense("hulls/series60.hull");
-  test_ends("hulls/box.hull");
-  test_ends("hulls/wigley.hull");
-  test_ends("hulls/series60.hull");
+  test_contours("hulls/box.hull");
+  test_contours("hulls/wigley.hull");
+  test_contours("hulls/series60.hull");
   test_isa();
   return check_summary();
 }
