@@ -420,17 +420,32 @@ static void wave_depths(const tds_mesh *m, const tds_frame *f, double hG, const 
   const double eta0 = w ? w->amplitude : 0, *r = f->r, *tr = f->t;
   const double ch = w ? cos(w->heading) : 0, sh = w ? sin(w->heading) : 0;
   const double ph0 = w ? w->omega_e * t : 0, k = w ? w->k : 0;
-  for (size_t v = 0; v < m->nvert; v++) {
-    const double *x = &m->xyz[3 * v];
-    double *p = xs + 3 * v;
+  /* the frame for every vertex first (a loop without calls: vectors), the
+   * calm-water depth into dep; then the wave's elevation added where the
+   * vertex is within eta0 of the calm water (p = xs + 3 v - tr is the
+   * steady position again, as the one-pass loop had it) */
+  const double *restrict X = m->xyz;
+  double *restrict P = xs, *restrict D = dep;
+  const size_t n = m->nvert;
+  for (size_t v = 0; v < n; v++) {
+    const double *x = &X[3 * v];
     double p0 = r[0] * x[0] + r[1] * x[1] + r[2] * x[2] + tr[0];
     double p1 = r[3] * x[0] + r[4] * x[1] + r[5] * x[2] + tr[1];
     double p2 = r[6] * x[0] + r[7] * x[1] + r[8] * x[2] + tr[2];
     /* relative to G: moments about G, pressure from the calm-water depth */
-    double z = p2 - hG;
-    double eta = (w && fabs(z) <= eta0) ? eta0 * cos(ph0 - k * (p0 * ch - p1 * sh)) : 0;
-    dep[v] = z + eta; /* > 0: below the (wave) surface */
-    p[0] = p0 - tr[0], p[1] = p1 - tr[1], p[2] = p2 - tr[2];
+    D[v] = (p2 - hG) + 0.0; /* (+ the zero elevation: -0 to +0, as the sum had it) */
+    P[3 * v] = p0 - tr[0], P[3 * v + 1] = p1 - tr[1], P[3 * v + 2] = p2 - tr[2];
+  }
+  if (!w)
+    return;
+  for (size_t v = 0; v < n; v++) {
+    const double z = D[v];
+    if (fabs(z) <= eta0) {
+      const double *x = &X[3 * v];
+      const double p0 = r[0] * x[0] + r[1] * x[1] + r[2] * x[2] + tr[0];
+      const double p1 = r[3] * x[0] + r[4] * x[1] + r[5] * x[2] + tr[1];
+      D[v] = z + eta0 * cos(ph0 - k * (p0 * ch - p1 * sh)); /* > 0: below the surface */
+    }
   }
 }
 
