@@ -120,6 +120,7 @@ struct tds_hydro_ws {
   tds_meshclip_bands *bands;
   double *scratch; /* 4 nvert */
   unsigned char *wet; /* nvert */
+  unsigned char *exact; /* nvert: the wave force's depth of the vertex is exact */
   /* the pressure invariants summed along each ring band (NULL: no bands) */
   double *pcum;
   size_t nbt; /* band triangles: 2 (nring - 1) ng */
@@ -173,10 +174,11 @@ tds_hydro_ws *tds_hydro_ws_new(const tds_hull *h)
   w->h = h;
   w->scratch = malloc(4 * m->nvert * sizeof *w->scratch);
   w->wet = malloc(m->nvert);
+  w->exact = malloc(m->nvert);
   /* a mesh not laid out in rings gets NULL bands: the plain clip */
   w->bands = tds_meshclip_bands_new(m->xyz, m->nvert, m->tri, m->tri_pre, m->ntri, m->nring,
                                     m->ng);
-  if (!w->scratch || !w->wet) {
+  if (!w->scratch || !w->wet || !w->exact) {
     tds_hydro_ws_free(w);
     return NULL;
   }
@@ -207,6 +209,7 @@ void tds_hydro_ws_free(tds_hydro_ws *w)
   tds_meshclip_bands_free(w->bands);
   free(w->scratch);
   free(w->wet);
+  free(w->exact);
   free(w->pcum);
   free(w);
 }
@@ -413,7 +416,7 @@ static void add_pressure_tri(const double *a, const double *b, const double *c, 
 /* Steady coordinates of the vertices relative to G (xs) and their depth
  * below the wave surface (dep > 0: wet). */
 static void wave_depths(const tds_mesh *m, const tds_frame *f, double hG, const tds_wave *w,
-                        double t, double *xs, double *dep)
+                        double t, int lazy, double *xs, double *dep)
 {
   /* tds_frame_to_steady and tds_wave_elevation inlined, the heading's
    * cosine and sine taken once: the same arithmetic, a fifth of the cost */
@@ -436,7 +439,7 @@ static void wave_depths(const tds_mesh *m, const tds_frame *f, double hG, const 
     D[v] = (p2 - hG) + 0.0; /* (+ the zero elevation: -0 to +0, as the sum had it) */
     P[3 * v] = p0 - tr[0], P[3 * v + 1] = p1 - tr[1], P[3 * v + 2] = p2 - tr[2];
   }
-  if (!w)
+  if (!w || lazy) /* (lazy: wave_sides and wave_exact add it) */
     return;
   for (size_t v = 0; v < n; v++) {
     const double z = D[v];
@@ -446,6 +449,84 @@ static void wave_depths(const tds_mesh *m, const tds_frame *f, double hG, const 
       const double p1 = r[3] * x[0] + r[4] * x[1] + r[5] * x[2] + tr[1];
       D[v] = z + eta0 * cos(ph0 - k * (p0 * ch - p1 * sh)); /* > 0: below the surface */
     }
+  }
+}
+
+/* The band scan's vertex sides under the wave without the wave's elevation
+ * at every vertex near the calm water: for each ring the phases of its
+ * vertices within eta0 of the calm water lie in [a, b] (from the steady
+ * positions, padded for rounding), the cosine there in [cmin, cmax] (its
+ * ends' values, or 1 or -1 where a crest or trough lies inside), so a
+ * vertex whose calm depth z has z + eta0 cmin > 0 is below the surface and
+ * one with z + eta0 cmax < 0 above it, padded (1e-9 eta0: the cosines'
+ * rounding, and the phase pad's effect); the others get their exact depth
+ * (wave_depths' arithmetic) now, the decided ones only when a triangle at
+ * the surface needs it (wave_exact).  Same sides and depths as
+ * wave_depths, so the same result. */
+typedef struct {
+  const double *xyz, *r, *tr;
+  double eta0, ch, sh, ph0, k;
+} wave_par;
+
+static void wave_exact(const wave_par *q, double *dep, unsigned char *exact, size_t v)
+{
+  if (exact[v])
+    return;
+  exact[v] = 1;
+  const double *x = &q->xyz[3 * v], *r = q->r, *tr = q->tr, z = dep[v];
+  if (fabs(z) <= q->eta0) {
+    const double p0 = r[0] * x[0] + r[1] * x[1] + r[2] * x[2] + tr[0];
+    const double p1 = r[3] * x[0] + r[4] * x[1] + r[5] * x[2] + tr[1];
+    dep[v] = z + q->eta0 * cos(q->ph0 - q->k * (p0 * q->ch - p1 * q->sh));
+  }
+}
+
+static void wave_sides(const tds_mesh *m, const wave_par *q, const double *xs, double *dep,
+                       unsigned char *wf, unsigned char *exact)
+{
+  const double e = q->eta0;
+  const size_t ng = m->ng, nr = m->nring;
+  for (size_t rr = 0; rr < nr; rr++) {
+    const size_t v0 = rr * ng;
+    double umin = INFINITY, umax = -INFINITY;
+    for (size_t v = v0; v < v0 + ng; v++)
+      if (fabs(dep[v]) <= e) {
+        const double u = (xs[3 * v] + q->tr[0]) * q->ch - (xs[3 * v + 1] + q->tr[1]) * q->sh;
+        umin = u < umin ? u : umin, umax = u > umax ? u : umax;
+      }
+    double cmin = -1, cmax = 1, wid = 0;
+    if (umin <= umax) { /* (the phase falls as u grows: k >= 0) */
+      const double a = q->ph0 - q->k * umax, b = q->ph0 - q->k * umin;
+      wid = 1e-9 + 1e-14 * (fabs(a) + fabs(b) + q->k * (fabs(umin) + fabs(umax)));
+      if (b - a < 6.0) {
+        const double two_pi = 2 * TDS_PI, lo = a - wid, hi = b + wid, ca = cos(a), cb = cos(b);
+        cmax = ca > cb ? ca : cb, cmin = ca < cb ? ca : cb;
+        if (ceil(lo / two_pi) * two_pi <= hi)
+          cmax = 1;
+        if (ceil((lo - TDS_PI) / two_pi) * two_pi + TDS_PI <= hi)
+          cmin = -1;
+      }
+    }
+    const double pad = e * (1e-9 + wid), lo_e = e * cmin - pad, hi_e = e * cmax + pad;
+    for (size_t v = v0; v < v0 + ng; v++) {
+      const double z = dep[v];
+      if (!(fabs(z) <= e)) { /* (dep = z, exact) */
+        wf[v] = z > 0, exact[v] = 1;
+      } else if (z + lo_e > 0) {
+        wf[v] = 1, exact[v] = 0;
+      } else if (z + hi_e < 0) {
+        wf[v] = 0, exact[v] = 0;
+      } else {
+        exact[v] = 0;
+        wave_exact(q, dep, exact, v);
+        wf[v] = dep[v] > 0;
+      }
+    }
+  }
+  for (size_t v = nr * ng; v < m->nvert; v++) { /* the caps' centres */
+    exact[v] = 0;
+    wave_exact(q, dep, exact, v);
+    wf[v] = dep[v] > 0;
   }
 }
 
@@ -489,7 +570,7 @@ void tds_hydro_force_wave(const tds_hull *h, const double xi[6], const tds_wave 
   tds_frame f;
   tds_attitude_frame(xi, &f);
   double *xs = scratch, *dep = scratch + 3 * m->nvert;
-  wave_depths(m, &f, hG, w, t, xs, dep);
+  wave_depths(m, &f, hG, w, t, 0, xs, dep);
   double F[3] = {0, 0, 0}, M[3] = {0, 0, 0};
   double zG = f.t[2] - hG; /* calm-water depth of G */
   for (size_t t3 = 0; t3 < m->ntri; t3++)
@@ -503,10 +584,22 @@ typedef struct {
   const double *pcum; /* summed along each band from its first triangle */
   size_t ng;
   const int *tri;
-  const double *xs, *dep;
+  const double *xs;
+  double *dep;
   double rg, zG;
   double *F, *M, *sum;
+  const wave_par *q; /* (NULL: every depth exact) */
+  unsigned char *exact;
 } wave_ctx;
+
+/* Triangle ix at the surface, its depths made exact first (wave_sides). */
+static void wave_tri_at(const wave_ctx *c, const int *ix)
+{
+  if (c->q)
+    for (int j = 0; j < 3; j++)
+      wave_exact(c->q, c->dep, c->exact, (size_t)ix[j]);
+  wave_tri(c->xs, ix, c->dep, c->rg, c->zG, c->F, c->M);
+}
 
 static void wave_wet(void *ctx, size_t t0, size_t t1)
 {
@@ -520,8 +613,8 @@ static void wave_wet(void *ctx, size_t t0, size_t t1)
 static void wave_cut(void *ctx, size_t t)
 {
   wave_ctx *c = ctx;
-  wave_tri(c->xs, &c->tri[3 * t], c->dep, c->rg, c->zG, c->F, c->M);
-  wave_tri(c->xs, &c->tri[3 * (t + 1)], c->dep, c->rg, c->zG, c->F, c->M);
+  wave_tri_at(c, &c->tri[3 * t]);
+  wave_tri_at(c, &c->tri[3 * (t + 1)]);
 }
 
 void tds_hydro_force_wave_ws(tds_hydro_ws *ws, const double xi[6], const tds_wave *w, double t,
@@ -544,18 +637,24 @@ void tds_hydro_force_wave_ws(tds_hydro_ws *ws, const double xi[6], const tds_wav
   tds_frame f;
   tds_attitude_frame(xi, &f);
   double *xs = ws->scratch, *dep = ws->scratch + 3 * m->nvert;
-  wave_depths(m, &f, hG, w, t, xs, dep);
   unsigned char *wf = ws->wet;
-  for (size_t v = 0; v < m->nvert; v++)
-    wf[v] = dep[v] > 0;
+  const wave_par q = {m->xyz, f.r, f.t, w ? w->amplitude : 0, w ? cos(w->heading) : 0,
+                      w ? sin(w->heading) : 0, w ? w->omega_e * t : 0, w ? w->k : 0};
+  wave_depths(m, &f, hG, w, t, 1, xs, dep);
+  if (w) {
+    wave_sides(m, &q, xs, dep, wf, ws->exact);
+  } else {
+    for (size_t v = 0; v < m->nvert; v++)
+      wf[v] = dep[v] > 0;
+  }
   double F[3] = {0, 0, 0}, M[3] = {0, 0, 0}, sum[NPB] = {0};
   double zG = f.t[2] - hG;
   /* the band scan of meshclip.c: runs of wet quads from the band sums, dry
    * ones skipped, the quads at the (wave) surface clipped */
-  wave_ctx cx = {ws->pcum, m->ng, m->tri, xs, dep, rg, zG, F, M, sum};
+  wave_ctx cx = {ws->pcum, m->ng, m->tri, xs, dep, rg, zG, F, M, sum, w ? &q : NULL, ws->exact};
   tds_meshclip_scan(wf, m->nring, m->ng, &cx, wave_wet, wave_cut);
   for (size_t t3 = ws->nbt; t3 < m->ntri; t3++) /* end caps */
-    wave_tri(xs, &m->tri[3 * t3], dep, rg, zG, F, M);
+    wave_tri_at(&cx, &m->tri[3 * t3]);
   /* the fully wet part: body-frame integrals, then turned to steady axes */
   const double *g = &f.r[6];
   double Fb[3], Mb[3];
