@@ -413,20 +413,43 @@ static void add_pressure_tri(const double *a, const double *b, const double *c, 
   Mr[2] -= pr[0] * n[1] - pr[1] * n[0];
 }
 
-/* Steady coordinates of the vertices relative to G (xs) and their depth
- * below the wave surface (dep > 0: wet). */
-static void wave_depths(const tds_mesh *m, const tds_frame *f, double hG, const tds_wave *w,
-                        double t, int lazy, double *xs, double *dep)
+/* The wave for the vertex depths: tds_wave_elevation's arithmetic with the
+ * frame's rows and the heading's cosine and sine taken once a call (eta0 =
+ * 0: calm water). */
+typedef struct {
+  const double *xyz, *r, *tr;
+  double eta0, ch, sh, ph0, k;
+} wave_par;
+
+static wave_par wave_par_of(const tds_mesh *m, const tds_frame *f, const tds_wave *w, double t)
 {
-  /* tds_frame_to_steady and tds_wave_elevation inlined, the heading's
-   * cosine and sine taken once: the same arithmetic, a fifth of the cost */
-  const double eta0 = w ? w->amplitude : 0, *r = f->r, *tr = f->t;
-  const double ch = w ? cos(w->heading) : 0, sh = w ? sin(w->heading) : 0;
-  const double ph0 = w ? w->omega_e * t : 0, k = w ? w->k : 0;
-  /* the frame for every vertex first (a loop without calls: vectors), the
-   * calm-water depth into dep; then the wave's elevation added where the
-   * vertex is within eta0 of the calm water (p = xs + 3 v - tr is the
-   * steady position again, as the one-pass loop had it) */
+  const wave_par q = {m->xyz, f->r, f->t, w ? w->amplitude : 0, w ? cos(w->heading) : 0,
+                      w ? sin(w->heading) : 0, w ? w->omega_e * t : 0, w ? w->k : 0};
+  return q;
+}
+
+/* Vertex v's depth below the wave surface from its calm-water depth z:
+ * the wave's elevation added where the vertex is within eta0 of the calm
+ * water (beyond, the sign is z's and the depth taken as z). */
+static double wave_depth(const wave_par *q, double z, size_t v)
+{
+  if (!(fabs(z) <= q->eta0))
+    return z;
+  const double *x = &q->xyz[3 * v], *r = q->r, *tr = q->tr;
+  const double p0 = r[0] * x[0] + r[1] * x[1] + r[2] * x[2] + tr[0];
+  const double p1 = r[3] * x[0] + r[4] * x[1] + r[5] * x[2] + tr[1];
+  return z + q->eta0 * cos(q->ph0 - q->k * (p0 * q->ch - p1 * q->sh));
+}
+
+/* Steady coordinates of the vertices relative to G (xs) and their depth
+ * below the wave surface (dep > 0: wet; lazy: the calm-water depth, for
+ * wave_sides).  The frame for every vertex first, in a loop without calls
+ * (vectors), then the wave (p = xs + 3 v - tr is the steady position again,
+ * as the one-pass loop had it). */
+static void wave_depths(const tds_mesh *m, const tds_frame *f, double hG, const wave_par *q,
+                        int lazy, double *xs, double *dep)
+{
+  const double *r = f->r, *tr = f->t;
   const double *restrict X = m->xyz;
   double *restrict P = xs, *restrict D = dep;
   const size_t n = m->nvert;
@@ -439,46 +462,28 @@ static void wave_depths(const tds_mesh *m, const tds_frame *f, double hG, const 
     D[v] = (p2 - hG) + 0.0; /* (+ the zero elevation: -0 to +0, as the sum had it) */
     P[3 * v] = p0 - tr[0], P[3 * v + 1] = p1 - tr[1], P[3 * v + 2] = p2 - tr[2];
   }
-  if (!w || lazy) /* (lazy: wave_sides and wave_exact add it) */
+  if (q->eta0 == 0 || lazy)
     return;
-  for (size_t v = 0; v < n; v++) {
-    const double z = D[v];
-    if (fabs(z) <= eta0) {
-      const double *x = &X[3 * v];
-      const double p0 = r[0] * x[0] + r[1] * x[1] + r[2] * x[2] + tr[0];
-      const double p1 = r[3] * x[0] + r[4] * x[1] + r[5] * x[2] + tr[1];
-      D[v] = z + eta0 * cos(ph0 - k * (p0 * ch - p1 * sh)); /* > 0: below the surface */
-    }
-  }
+  for (size_t v = 0; v < n; v++)
+    D[v] = wave_depth(q, D[v], v);
 }
 
 /* The band scan's vertex sides under the wave without the wave's elevation
  * at every vertex near the calm water: for each ring the phases of its
  * vertices within eta0 of the calm water lie in [a, b] (from the steady
- * positions, padded for rounding), the cosine there in [cmin, cmax] (its
- * ends' values, or 1 or -1 where a crest or trough lies inside), so a
- * vertex whose calm depth z has z + eta0 cmin > 0 is below the surface and
- * one with z + eta0 cmax < 0 above it, padded (1e-9 eta0: the cosines'
- * rounding, and the phase pad's effect); the others get their exact depth
- * (wave_depths' arithmetic) now, the decided ones only when a triangle at
- * the surface needs it (wave_exact).  Same sides and depths as
- * wave_depths, so the same result. */
-typedef struct {
-  const double *xyz, *r, *tr;
-  double eta0, ch, sh, ph0, k;
-} wave_par;
-
+ * positions, padded for rounding), the cosine there in [cmin, cmax]
+ * (tds_wave_cos_range), so a vertex whose calm depth z has z + eta0 cmin >
+ * 0 is below the surface and one with z + eta0 cmax < 0 above it, padded
+ * (1e-9 eta0: the cosines' rounding, and the phase pad's effect); the
+ * others get their exact depth (wave_depth) now, the decided ones only
+ * when a triangle at the surface needs it (wave_exact).  Same sides and
+ * depths as wave_depths, so the same result. */
 static void wave_exact(const wave_par *q, double *dep, unsigned char *exact, size_t v)
 {
   if (exact[v])
     return;
   exact[v] = 1;
-  const double *x = &q->xyz[3 * v], *r = q->r, *tr = q->tr, z = dep[v];
-  if (fabs(z) <= q->eta0) {
-    const double p0 = r[0] * x[0] + r[1] * x[1] + r[2] * x[2] + tr[0];
-    const double p1 = r[3] * x[0] + r[4] * x[1] + r[5] * x[2] + tr[1];
-    dep[v] = z + q->eta0 * cos(q->ph0 - q->k * (p0 * q->ch - p1 * q->sh));
-  }
+  dep[v] = wave_depth(q, dep[v], v);
 }
 
 static void wave_sides(const tds_mesh *m, const wave_par *q, const double *xs, double *dep,
@@ -498,14 +503,7 @@ static void wave_sides(const tds_mesh *m, const wave_par *q, const double *xs, d
     if (umin <= umax) { /* (the phase falls as u grows: k >= 0) */
       const double a = q->ph0 - q->k * umax, b = q->ph0 - q->k * umin;
       wid = 1e-9 + 1e-14 * (fabs(a) + fabs(b) + q->k * (fabs(umin) + fabs(umax)));
-      if (b - a < 6.0) {
-        const double two_pi = 2 * TDS_PI, lo = a - wid, hi = b + wid, ca = cos(a), cb = cos(b);
-        cmax = ca > cb ? ca : cb, cmin = ca < cb ? ca : cb;
-        if (ceil(lo / two_pi) * two_pi <= hi)
-          cmax = 1;
-        if (ceil((lo - TDS_PI) / two_pi) * two_pi + TDS_PI <= hi)
-          cmin = -1;
-      }
+      tds_wave_cos_range(a, b, cos(a), cos(b), wid, &cmin, &cmax);
     }
     const double pad = e * (1e-9 + wid), lo_e = e * cmin - pad, hi_e = e * cmax + pad;
     for (size_t v = v0; v < v0 + ng; v++) {
@@ -570,7 +568,8 @@ void tds_hydro_force_wave(const tds_hull *h, const double xi[6], const tds_wave 
   tds_frame f;
   tds_attitude_frame(xi, &f);
   double *xs = scratch, *dep = scratch + 3 * m->nvert;
-  wave_depths(m, &f, hG, w, t, 0, xs, dep);
+  const wave_par q = wave_par_of(m, &f, w, t);
+  wave_depths(m, &f, hG, &q, 0, xs, dep);
   double F[3] = {0, 0, 0}, M[3] = {0, 0, 0};
   double zG = f.t[2] - hG; /* calm-water depth of G */
   for (size_t t3 = 0; t3 < m->ntri; t3++)
@@ -638,9 +637,8 @@ void tds_hydro_force_wave_ws(tds_hydro_ws *ws, const double xi[6], const tds_wav
   tds_attitude_frame(xi, &f);
   double *xs = ws->scratch, *dep = ws->scratch + 3 * m->nvert;
   unsigned char *wf = ws->wet;
-  const wave_par q = {m->xyz, f.r, f.t, w ? w->amplitude : 0, w ? cos(w->heading) : 0,
-                      w ? sin(w->heading) : 0, w ? w->omega_e * t : 0, w ? w->k : 0};
-  wave_depths(m, &f, hG, w, t, 1, xs, dep);
+  const wave_par q = wave_par_of(m, &f, w, t);
+  wave_depths(m, &f, hG, &q, 1, xs, dep);
   if (w) {
     wave_sides(m, &q, xs, dep, wf, ws->exact);
   } else {

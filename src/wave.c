@@ -29,3 +29,17 @@ double tds_wave_elevation(const tds_wave *w, double x1, double x2, double t)
 {
   return w->amplitude * cos(w->omega_e * t - w->k * (x1 * cos(w->heading) - x2 * sin(w->heading)));
 }
+
+void tds_wave_cos_range(double a, double b, double ca, double cb, double wid, double *cmin,
+                        double *cmax)
+{
+  *cmin = -1, *cmax = 1;
+  if (!(b - a < 6.0))
+    return;
+  const double two_pi = 2 * TDS_PI, lo = a - wid, hi = b + wid;
+  *cmax = ca > cb ? ca : cb, *cmin = ca < cb ? ca : cb;
+  if (ceil(lo / two_pi) * two_pi <= hi) /* a crest of cos inside */
+    *cmax = 1;
+  if (ceil((lo - TDS_PI) / two_pi) * two_pi + TDS_PI <= hi) /* a trough */
+    *cmin = -1;
+}

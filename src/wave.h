@@ -47,4 +47,12 @@ int tds_wave_init(tds_wave *w, double amplitude, double omega, double heading, d
 /* η(x1, x2, t): elevation above calm water, m, positive UP. */
 double tds_wave_elevation(const tds_wave *w, double x1, double x2, double t);
 
+/* The range [*cmin, *cmax] of cos over the phases [a, b] (a <= b) as
+ * evaluated there, for bounds on the surface: its ends' values ca = cos a,
+ * cb = cos b, or 1 (-1) where the interval widened by wid (the rounding of
+ * the phases and of these tests) holds a crest (trough); [-1, 1] from 6 rad
+ * (2 pi with room). */
+void tds_wave_cos_range(double a, double b, double ca, double cb, double wid, double *cmin,
+                        double *cmax);
+
 #endif

@@ -2214,20 +2214,9 @@ static void surface_band(const surface *s, const tds_pt *p, size_t n, int plain,
   wb->sl = dy > 0 ? (-e * cb - -e * ca) / dy : 0.0;
   wb->c = 0.5 * e * s->ky * s->ky;
   wb->pad = e * (1e-9 + 1e-14 * (fabs(ta) + fabs(tb)));
-  double a = ta, b = tb;
-  if (a > b) {
-    double t = a;
-    a = b, b = t;
-  }
-  if (!(b - a < 6.0)) /* (under 2 pi with room) */
-    return;
-  const double two_pi = 2 * TDS_PI, wid = 1e-9 + 1e-14 * (fabs(a) + fabs(b)); /* (rounding of the tests) */
-  const double lo = a - wid, hi = b + wid;
-  double cmax = ca > cb ? ca : cb, cmin = ca < cb ? ca : cb;
-  if (ceil(lo / two_pi) * two_pi <= hi) /* a crest of cos inside */
-    cmax = 1;
-  if (ceil((lo - TDS_PI) / two_pi) * two_pi + TDS_PI <= hi) /* a trough */
-    cmin = -1;
+  const double a = ta < tb ? ta : tb, b = ta < tb ? tb : ta;
+  double cmin, cmax;
+  tds_wave_cos_range(a, b, ca, cb, 1e-9 + 1e-14 * (fabs(a) + fabs(b)), &cmin, &cmax);
   wb->zlo = -e * cmax - pad, wb->zhi = -e * cmin + pad;
 }
 

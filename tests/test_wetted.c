@@ -1896,6 +1896,40 @@ static void test_isa(void)
              "%zu of %zu attitudes differ", ndiff, ncase);
 }
 
+/* tds_wave_cos_range against the cosine sampled densely over random
+ * intervals (widths 0 .. 7 rad, phases to 1e4): the range holds every
+ * sample (a bound, to the cosines' rounding) and its ends are met by samples within the sampling's
+ * own error where the interval is under 6 rad (tight). */
+static void test_cos_range(void)
+{
+  int holds = 1, tight = 1;
+  unsigned u = 12345;
+  for (int c = 0; c < 2000; c++) {
+    u = u * 1103515245u + 12345u;
+    const double a = (c % 7 == 0 ? 1e4 : 10.0) * ((u >> 8) % 100000 / 50000.0 - 1);
+    u = u * 1103515245u + 12345u;
+    const double b = a + 7.0 * ((u >> 8) % 100000) / 100000.0;
+    double cmin, cmax;
+    tds_wave_cos_range(a, b, cos(a), cos(b), 1e-9 + 1e-14 * (fabs(a) + fabs(b)), &cmin, &cmax);
+    double smin = INFINITY, smax = -INFINITY;
+    const int ns = 20000;
+    for (int k = 0; k <= ns; k++) {
+      const double x = cos(fmin(b, a + (b - a) * k / ns));
+      smin = fmin(smin, x), smax = fmax(smax, x);
+    }
+    /* (1e-15: a cosine's rounding between ends of one side of a crest; the
+     * callers pad by 1e-9 of the amplitude) */
+    holds &= cmin <= smin + 1e-15 && smax <= cmax + 1e-15;
+    const double err = 0.5 * ((b - a) / ns) * ((b - a) / ns) + 1e-12; /* (sampling: h^2 / 2) */
+    if (b - a < 6.0)
+      tight &= cmin >= smin - err && cmax <= smax + err;
+  }
+  check_true("wetted-cosrange-100", holds && tight,
+             "tds_wave_cos_range, 2000 random phase intervals: holds every sample of the cosine (%s) "
+             "and is tight to the sampling's error under 6 rad (%s)", holds ? "yes" : "no",
+             tight ? "yes" : "no");
+}
+
 int main(void)
 {
   tds_hull *box = load("hulls/box.hull");
@@ -1917,6 +1951,7 @@ int main(void)
   tds_hull_free(s60);
   test_gz();
   test_synthetic();
+  test_cos_range();
   test_sweep("hulls/box.hull");
   test_sweep("hulls/wigley.hull");
   test_sweep("hulls/series60.hull");
