@@ -15,6 +15,7 @@
 #include "cpu.h"
 #include "hydrostatics.h"
 #include "meshclip.h"
+#include "trig.h"
 #include "vecext.h"
 
 enum { SEG_DECK = 1, SEG_CAP = 2 }; /* what a contour segment lies on */
@@ -663,7 +664,7 @@ size_t tds_wetted_nsections(const tds_wetted_ws *w)
 
 static double surf_z(const surface *s, double y)
 {
-  return s->wave ? -s->eta0 * cos(s->phi0 + s->ky * y) : 0.0;
+  return s->wave ? -s->eta0 * tds_cos(s->phi0 + s->ky * y) : 0.0;
 }
 
 /* (cmu, smu: cos and sin of the heading, once a call: set_heading) */
@@ -684,13 +685,13 @@ static void surface_at(surface *s, const tds_wave *wave, double cmu, double smu,
                                                   * following seas (sin π = 1.2e-16) */
 }
 
-/* (sin h / h - cos h) / h, odd in h: its series to h^15 for |h| <= 1/2
- * (exact to rounding there, where the difference would cancel), else
- * directly. */
-static double sinc_c(double h)
+/* (sin h / h - cos h) / h, odd in h (sh, ch: sin h, cos h): its series to
+ * h^15 for |h| <= 1/2 (exact to rounding there, where the difference would
+ * cancel), else directly. */
+static double sinc_c(double h, double sh, double ch)
 {
   if (fabs(h) > 0.5)
-    return (sin(h) / h - cos(h)) / h;
+    return (sh / h - ch) / h;
   static const double c[8] = {1.0 / 3,           -1.0 / 30,          1.0 / 840,
                               -1.0 / 45360,      1.0 / 3991680,      -1.0 / 518918400,
                               1.0 / 93405312000, -1.0 / 22230464256000};
@@ -722,8 +723,10 @@ static void surface_moments(const surface *s, double ya, double yb, double *a, d
     return;
   const double eta = s->eta0, k = s->ky, d = yb - ya, m = 0.5 * (ya + yb), h = 0.5 * k * d;
   const double th = s->phi0 + k * m;
-  const double st = sin(th), ct = cos(th), sh = sin(h), ch = cos(h);
-  const double S = h == 0 ? 1.0 : sh / h, C = sinc_c(h);
+  double st, ct, sh, ch;
+  tds_sincos(th, &st, &ct);
+  tds_sincos(h, &sh, &ch);
+  const double S = h == 0 ? 1.0 : sh / h, C = sinc_c(h, sh, ch);
   const double P = eta * st * k * d * S, Q = -2 * eta * ct * ch; /* z_b - z_a, z_b + z_a */
   const double c2 = ct * ct - st * st, cos2h = ch * ch - sh * sh;
   *a = 0.5 * m * P + eta * d * ct * (S - 0.5 * ch);
@@ -1996,7 +1999,9 @@ static tds_pt intercept(const surface *s, tds_pt p, tds_pt q, double fp, double 
   if (!(u >= 0 && u <= 1))
     u = 0.5;
   for (int it = 0;; it++) {
-    const double th = s->phi0 + s->ky * (p.y + u * dy), sn = sin(th), cs = cos(th);
+    const double th = s->phi0 + s->ky * (p.y + u * dy);
+    double sn, cs;
+    tds_sincos(th, &sn, &cs);
     const double g = (p.z + u * dz) - -eta * cs; /* (fval) */
     if (g == 0 || u1 - u0 < 1e-15 || it == 80) { /* (on the surface: z_s at y) */
       r.y = p.y + u * dy;
@@ -2209,7 +2214,7 @@ static void surface_band(const surface *s, const tds_pt *p, size_t n, int plain,
   double ymin, ymax;
   y_range(p, n, &ymin, &ymax);
   const double ta = s->phi0 + s->ky * ymin, tb = s->phi0 + s->ky * ymax;
-  const double ca = cos(ta), cb = cos(tb), dy = ymax - ymin;
+  const double ca = tds_cos(ta), cb = tds_cos(tb), dy = ymax - ymin;
   wb->ymin = ymin, wb->ymax = ymax, wb->za = -e * ca;
   wb->sl = dy > 0 ? (-e * cb - -e * ca) / dy : 0.0;
   wb->c = 0.5 * e * s->ky * s->ky;
@@ -3177,9 +3182,10 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
     return TDS_OK;
   }
   tds_pt p0 = out->p[0], p1 = out->p[k - 1];
-  double al = atan2(p1.z - p0.z, p1.y - p0.y);
+  const double cy = p1.y - p0.y, cz = p1.z - p0.z, cl = sqrt(cy * cy + cz * cz);
+  double al = atan2(cz, cy);
   double ym = 0.5 * (p0.y + p1.y), zm = 0.5 * (p0.z + p1.z);
-  double ca = cos(al), sa = sin(al);
+  const double ca = cl > 0 ? cy / cl : 1.0, sa = cl > 0 ? cz / cl : 0.0; /* (cos, sin al) */
   const tds_pt *restrict q = out->p;
   tds_pt *restrict hp = hyd->p;
   for (size_t i = 0; i < k; i++) {

@@ -20,6 +20,7 @@
 #include "cpu.h"
 #include "hull.h"
 #include "hydrostatics.h"
+#include "trig.h"
 #include "wetted.h"
 
 static tds_hull *load(const char *path)
@@ -1930,6 +1931,41 @@ static void test_cos_range(void)
              tight ? "yes" : "no");
 }
 
+/* trig.h's inline sine and cosine (the wetted room's wave surface) against
+ * long double sinl and cosl: 400,000 phases in four sets (to 20 rad, to
+ * 2e4, to 1.9e6 across the libm fallback at 1e6, and within 1e-6 of
+ * multiples of pi/2 to 1e5, where the reduction cancels).  Tolerance
+ * 2.5e-16 absolute: ~1 ulp of values near 1 (measured 1.5e-16; libm's own
+ * cos 5.6e-17); the wetted room pads its bounds by 1e-12 of the amplitude
+ * and more, far above it.  Fails with a wrong quadrant, sign or
+ * coefficient.  Beyond 1e6 and for infinity and NaN: libm's values. */
+static void test_trig(void)
+{
+  double es = 0, ec = 0;
+  unsigned long long st = 88172645463325252ull;
+  for (long i = 0; i < 400000; i++) {
+    st ^= st << 13, st ^= st >> 7, st ^= st << 17;
+    const double u = (double)(st >> 11) / 9007199254740992.0 - 0.5;
+    const double x = i % 4 == 0   ? 40 * u
+                     : i % 4 == 1 ? 4e4 * u
+                     : i % 4 == 2 ? 3.8e6 * u
+                                  : round(1e5 * u) * (TDS_PI / 2) + 2e-6 * u;
+    double s, c;
+    tds_sincos(x, &s, &c);
+    es = fmax(es, (double)fabsl((long double)s - sinl(x)));
+    ec = fmax(ec, (double)fabsl((long double)c - cosl(x)));
+  }
+  double s, c;
+  tds_sincos(INFINITY, &s, &c);
+  const int special = isnan(s) && isnan(c) && isnan(tds_cos(NAN)) && tds_cos(3e6) == cos(3e6) &&
+                      tds_sin(-5e7) == sin(-5e7) && tds_cos(0) == 1 && tds_sin(0) == 0;
+  check_true("wetted-trig-100", es <= 2.5e-16 && ec <= 2.5e-16 && special,
+             "inline sine and cosine, 400,000 phases to 1.9e6 rad: worst errors %.2e (sin), %.2e "
+             "(cos) against long double (tolerance 2.5e-16); libm's values beyond 1e6, infinity, "
+             "NaN (%s)",
+             es, ec, special ? "yes" : "no");
+}
+
 int main(void)
 {
   tds_hull *box = load("hulls/box.hull");
@@ -1952,6 +1988,7 @@ int main(void)
   test_gz();
   test_synthetic();
   test_cos_range();
+  test_trig();
   test_sweep("hulls/box.hull");
   test_sweep("hulls/wigley.hull");
   test_sweep("hulls/series60.hull");
