@@ -22,6 +22,7 @@
 #include "attitude.h"
 #include "cpu.h"
 #include "meshclip.h"
+#include "trig.h"
 
 static int clip(const tds_hull *h, const double xi[6], tds_frame *f, tds_meshclip_result *res,
                 double *dist, const tds_meshclip_bands *bands, unsigned char *wet)
@@ -414,8 +415,9 @@ static void add_pressure_tri(const double *a, const double *b, const double *c, 
 }
 
 /* The wave for the vertex depths: tds_wave_elevation's arithmetic with the
- * frame's rows and the heading's cosine and sine taken once a call (eta0 =
- * 0: calm water). */
+ * frame's rows and the heading's cosine and sine taken once a call, the
+ * phase's cosine inline (trig.h, as the wetted sections'; eta0 = 0: calm
+ * water). */
 typedef struct {
   const double *xyz, *r, *tr;
   double eta0, ch, sh, ph0, k;
@@ -438,7 +440,7 @@ static double wave_depth(const wave_par *q, double z, size_t v)
   const double *x = &q->xyz[3 * v], *r = q->r, *tr = q->tr;
   const double p0 = r[0] * x[0] + r[1] * x[1] + r[2] * x[2] + tr[0];
   const double p1 = r[3] * x[0] + r[4] * x[1] + r[5] * x[2] + tr[1];
-  return z + q->eta0 * cos(q->ph0 - q->k * (p0 * q->ch - p1 * q->sh));
+  return z + q->eta0 * tds_cos(q->ph0 - q->k * (p0 * q->ch - p1 * q->sh));
 }
 
 /* Steady coordinates of the vertices relative to G (xs) and their depth
@@ -503,7 +505,7 @@ static void wave_sides(const tds_mesh *m, const wave_par *q, const double *xs, d
     if (umin <= umax) { /* (the phase falls as u grows: k >= 0) */
       const double a = q->ph0 - q->k * umax, b = q->ph0 - q->k * umin;
       wid = 1e-9 + 1e-14 * (fabs(a) + fabs(b) + q->k * (fabs(umin) + fabs(umax)));
-      tds_wave_cos_range(a, b, cos(a), cos(b), wid, &cmin, &cmax);
+      tds_wave_cos_range(a, b, tds_cos(a), tds_cos(b), wid, &cmin, &cmax);
     }
     const double pad = e * (1e-9 + wid), lo_e = e * cmin - pad, hi_e = e * cmax + pad;
     for (size_t v = v0; v < v0 + ng; v++) {
