@@ -3188,7 +3188,29 @@ static int section_at(tds_wetted_ws *w, double c, double x1, const tds_wave *wav
   const double ca = cl > 0 ? cy / cl : 1.0, sa = cl > 0 ? cz / cl : 0.0; /* (cos, sin al) */
   const tds_pt *restrict q = out->p;
   tds_pt *restrict hp = hyd->p;
-  for (size_t i = 0; i < k; i++) {
+  size_t i = 0;
+#if defined(__SSE2__)
+  { /* VN / 2 points a vector, lanes (y, z): (ym + ca dy) + sa dz and
+     * (-0 + ca dz) + -sa dy, the scalar sums' bits (-0: x + -0 is x) */
+    vnd M, Y0, S;
+    const vnd C = vn_set(ca);
+    for (int j = 0; j < VN; j += 2)
+      M[j] = ym, M[j + 1] = zm, Y0[j] = ym, Y0[j + 1] = -0.0, S[j] = sa, S[j + 1] = -sa;
+    for (; i + VN / 2 <= k; i += VN / 2) {
+      vnd d;
+      memcpy(&d, q + i, sizeof d);
+      d -= M;
+#if VN == 4
+      const vnd e = __builtin_shuffle(d, (vnl){1, 0, 3, 2});
+#else
+      const vnd e = __builtin_shuffle(d, (vnl){1, 0});
+#endif
+      const vnd o = (Y0 + C * d) + S * e;
+      memcpy(hp + i, &o, sizeof o);
+    }
+  }
+#endif
+  for (; i < k; i++) {
     double dy = q[i].y - ym, dz = q[i].z - zm;
     hp[i].y = ym + ca * dy + sa * dz;
     hp[i].z = -sa * dy + ca * dz;
