@@ -96,7 +96,8 @@
  * range it takes over the loop's phases, and linear interpolation's error
  * about the chord between its values at the loop's extreme y) cannot
  * place, and along the crossing edges (Halley's method: two or three
- * evaluations an intercept).
+ * evaluations an intercept), its sines and cosines inline (trig.h: within
+ * 1.5e-16 of the true values, as libm's, at a fraction of the cost).
  *
  * Memory.  tds_wetted_ws_new sizes every buffer for the hull; a call
  * allocates nothing unless an attitude needs more contour points than any
