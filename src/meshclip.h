@@ -95,7 +95,9 @@ void tds_meshclip_banded(const tds_meshclip_bands *b, const double *xyz, size_t 
 
 /* The first column from e (e <= end) where the two rings' flags are not
  * both wet (wet = 1) or not both dry (wet = 0), or end: eight columns a
- * step while they are (the flags are 0 or 1 bytes). */
+ * step while they are (the flags are 0 or 1 bytes), the column within the
+ * step that ends it from the lowest byte that differs (little-endian; byte
+ * by byte otherwise). */
 static inline size_t tds_meshclip_run_end(const unsigned char *w0, const unsigned char *w1,
                                           size_t e, size_t end, int wet)
 {
@@ -104,8 +106,14 @@ static inline size_t tds_meshclip_run_end(const unsigned char *w0, const unsigne
     uint64_t a, b;
     memcpy(&a, w0 + e, 8);
     memcpy(&b, w1 + e, 8);
-    if (wet ? (a & b) != ones : (a | b) != 0)
+    const uint64_t m = wet ? (a & b) ^ ones : a | b; /* nonzero bytes: the columns that end it */
+    if (m) {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+      return e + (size_t)__builtin_ctzll(m) / 8;
+#else
       break;
+#endif
+    }
   }
   while (e < end && (wet ? (w0[e] & w1[e]) : !(w0[e] | w1[e])))
     e++;
