@@ -516,16 +516,14 @@ static void wave_sides(const tds_mesh *m, const wave_par *q, const double *xs, d
         wf[v] = 1, exact[v] = 0;
       } else if (z + hi_e < 0) {
         wf[v] = 0, exact[v] = 0;
-      } else {
-        exact[v] = 0;
-        wave_exact(q, dep, exact, v);
+      } else { /* (undecided: the exact depth now) */
+        dep[v] = wave_depth(q, z, v), exact[v] = 1;
         wf[v] = dep[v] > 0;
       }
     }
   }
   for (size_t v = nr * ng; v < m->nvert; v++) { /* the caps' centres */
-    exact[v] = 0;
-    wave_exact(q, dep, exact, v);
+    dep[v] = wave_depth(q, dep[v], v), exact[v] = 1;
     wf[v] = dep[v] > 0;
   }
 }

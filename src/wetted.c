@@ -680,9 +680,8 @@ static void surface_at(surface *s, const tds_wave *wave, double cmu, double smu,
   s->wave = 1;
   s->eta0 = wave->amplitude;
   s->phi0 = wave->omega_e * t - wave->k * x1 * cmu;
-  const double sm = smu;
-  s->ky = fabs(sm) < 1e-15 ? 0.0 : wave->k * sm; /* exactly level across in head and
-                                                  * following seas (sin π = 1.2e-16) */
+  s->ky = fabs(smu) < 1e-15 ? 0.0 : wave->k * smu; /* exactly level across in head and
+                                                    * following seas (sin π = 1.2e-16) */
 }
 
 /* (sin h / h - cos h) / h, odd in h (sh, ch: sin h, cos h): its series to
@@ -2019,7 +2018,7 @@ static tds_pt intercept(const surface *s, tds_pt p, tds_pt q, double fp, double 
       r.z = surf_z(s, r.y);
       return r;
     }
-    const double g2 = -eta * kd * kd * cs;
+    const double g2 = -M * cs; /* (-eta kd kd cs) */
     double un = u - 2 * g * g1 / (2 * g1 * g1 - g * g2);
     if (!(un > u0 && un < u1))
       un = 0.5 * (u0 + u1);
