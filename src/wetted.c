@@ -129,6 +129,7 @@ void tds_wetted_opts_default(tds_wetted_opts *o)
   o->plain_clip = 0;
   o->plain_clean = 0;
   o->end_rings = 0;
+  o->diagonals = 0;
 }
 
 /* ---------------------------------------------------------------- buffers */
@@ -333,6 +334,14 @@ static int build_groups(tds_wetted_ws *w, const tds_mesh *m, tds_error *err)
   return TDS_OK;
 }
 
+/* Edge a-b is a quad's diagonal (ring vertices of two rings and two
+ * columns); w->bands. */
+static inline int quad_diagonal(const tds_wetted_ws *w, int a, int b)
+{
+  const size_t ng = w->ng, nv = w->nring * ng, ua = (size_t)a, ub = (size_t)b;
+  return ua < nv && ub < nv && ua / ng != ub / ng && ua % ng != ub % ng;
+}
+
 int tds_wetted_ws_create(const tds_wetted_geom *g, tds_wetted_ws **out, tds_error *err)
 {
   *out = NULL;
@@ -521,6 +530,12 @@ int tds_wetted_ws_create(const tds_wetted_geom *g, tds_wetted_ws **out, tds_erro
            t3[2] == (int)(last + (k + 1) % ngv) && m->tri_ring[nbt + 2 * k + 1] == -2;
     }
     w->aft_cap = ac;
+    /* the band triangles' diagonal edge j, as 1 + j in bits 8- of their
+     * records' type (the walk passes diagonals by, see tds_wetted_opts) */
+    for (size_t t = 0; t < nbt; t++)
+      for (int j = 0; j < 3; j++)
+        if (quad_diagonal(w, w->tri[3 * t + j], w->tri[3 * t + (j == 2 ? 0 : j + 1)]))
+          w->wrec[8 * t + 3] |= (j + 1) << 8;
   }
 
   double xlo = INFINITY, xhi = -INFINITY, ext = 0;
@@ -916,6 +931,7 @@ static int walk(tds_wetted_ws *w, int t0, double c)
   const unsigned stamp = w->tstamp;
   int *ea = w->ea, *eb = w->eb;
   unsigned char *lt = w->lt;
+  const int skipd = w->bands && !w->opts.diagonals; /* (rc[3] >> 8: 1 + its diagonal edge) */
   do {
     wr[8 * t + 7] = (int)stamp; /* (in the record's line: a store that hits) */
     const int *rc = &wr[8 * t];
@@ -936,9 +952,11 @@ static int walk(tds_wetted_ws *w, int t0, double c)
       cap = w->lcap < w->ecap ? w->lcap : w->ecap;
       ea = w->ea, eb = w->eb, lt = w->lt;
     }
-    ea[ln] = rc[j], eb[ln] = rc[j == 2 ? 0 : j + 1];
-    lt[ln] = (unsigned char)rc[3];
-    ln++;
+    if (!(skipd && rc[3] >> 8 == j + 1)) {
+      ea[ln] = rc[j], eb[ln] = rc[j == 2 ? 0 : j + 1];
+      lt[ln] = (unsigned char)rc[3];
+      ln++;
+    }
     t = rc[4 + j];
   } while (t != t0 && ++steps <= maxs);
   w->ln = ln;
@@ -990,6 +1008,14 @@ static int band_loop(tds_wetted_ws *w, size_t r, double c)
   if (m > w->lcap && loop_reserve(w, m) != TDS_OK)
     return TDS_ENOMEM;
   size_t base = r * ng;
+  if (!w->opts.diagonals) { /* the column edges alone */
+    for (size_t k = 0; k < ng; k++) {
+      w->lp[k] = cut_point(w, base + k, base + ng + k, c);
+      w->lt[k] = k == 0 ? w->ttype[2 * (base + ng - 1)] : w->ttype[2 * (base + k - 1)];
+    }
+    set_one_loop(w, ng);
+    return TDS_OK;
+  }
   for (size_t k = 0; k < ng; k++) {
     size_t k1 = k + 1 == ng ? 0 : k + 1;
     size_t dk = w->diag[k] ? k1 : k, dk1 = w->diag[k] ? k : k1; /* the diagonal's ends */
@@ -1143,12 +1169,18 @@ static void cut_points(const tds_wetted_ws *w, double c, const int *restrict ea,
 /* Cut points of a run of quad columns that each stay in one band: for
  * i < len, the column edge (ac + i, ac + i + ng) into p[2 i] and the
  * diagonal (ad + i, bd + i) into p[2 i + 1], + ends first; along the
- * coordinate arrays at unit stride. */
+ * coordinate arrays at unit stride.  Without the diagonals (dgon 0) the
+ * column edges alone, into p[i]. */
 static void cut_run(const tds_wetted_ws *w, double c, size_t ac, size_t ad, size_t bd, size_t len,
-                    tds_pt *restrict p)
+                    int dgon, tds_pt *restrict p)
 {
   const ring_cutter k = ring_cutter_of(w, c);
   const size_t bc = ac + w->ng;
+  if (!dgon) {
+    for (size_t i = 0; i < len; i++)
+      p[i] = ring_cut(&k, ac + i, bc + i);
+    return;
+  }
   /* (two loops: one loop for both edges runs out of vector registers) */
   for (size_t i = 0; i < len; i++)
     p[2 * i] = ring_cut(&k, ac + i, bc + i);
@@ -1215,7 +1247,8 @@ static const int *column_bands(tds_wetted_ws *w, size_t ra, size_t rb, size_t kn
  * of the segment into each.  Returns the count. */
 static size_t column_edges(const unsigned char *restrict sd, const unsigned char *restrict diag,
                            const unsigned char *restrict ty, size_t ng, size_t k, size_t e,
-                           size_t f, int *restrict ea, int *restrict eb, unsigned char *restrict et)
+                           size_t f, int dgon, int *restrict ea, int *restrict eb,
+                           unsigned char *restrict et)
 {
   size_t n = 0;
   ea[n] = (int)(e * ng + k), eb[n] = (int)((e + 1) * ng + k);
@@ -1224,13 +1257,15 @@ static size_t column_edges(const unsigned char *restrict sd, const unsigned char
   const unsigned char u = ty[2 * q];
   const int dg = diag[q];
   if (f == e) { /* the common case: ring e is + at both columns, ring e+1 - */
-    ea[n] = (int)(e * ng + (dg ? q1 : q)), eb[n] = (int)((e + 1) * ng + (dg ? q : q1));
-    et[n++] = u;
+    if (dgon) {
+      ea[n] = (int)(e * ng + (dg ? q1 : q)), eb[n] = (int)((e + 1) * ng + (dg ? q : q1));
+      et[n++] = u;
+    }
     return n;
   }
   for (size_t r = e;;) {
     size_t pa = r * ng + (dg ? q1 : q), pb = (r + 1) * ng + (dg ? q : q1); /* the diagonal */
-    if (sd[pa] != sd[pb]) {
+    if (dgon && sd[pa] != sd[pb]) {
       int plus = sd[pa];
       ea[n] = (int)(plus ? pa : pb), eb[n] = (int)(plus ? pb : pa), et[n++] = u;
     }
@@ -1305,6 +1340,7 @@ static size_t loop_points(tds_wetted_ws *w, double c, const int *restrict ec, si
     hb8[j] = eb8[j] & (diag[j - 1] == diag[j - 2]);
   pack_bits(eb8, nwd, w->rune);
   pack_bits(hb8, nwd, w->runh);
+  const int dgon = w->opts.diagonals;
   size_t n = 0, k = 0;
   while (k < kn) {
     size_t len = 0, e = (size_t)ec[k];
@@ -1313,9 +1349,15 @@ static size_t loop_points(tds_wetted_ws *w, double c, const int *restrict ec, si
     if (len > 0) { /* quad columns k .. k+len-1 in band e */
       const int dg = diag[k];
       cut_run(w, c, e * ng + k, e * ng + k + (dg ? 1 : 0), (e + 1) * ng + k + (dg ? 0 : 1), len,
-              R + n);
-      memcpy(T + n, &w->tpat[2 * (ra * ng + k)], 2 * len); /* (ty's, in ring order) */
-      n += 2 * len;
+              dgon, R + n);
+      if (dgon) {
+        memcpy(T + n, &w->tpat[2 * (ra * ng + k)], 2 * len); /* (ty's, in ring order) */
+        n += 2 * len;
+      } else {
+        for (size_t i = 0; i < len; i++) /* (the column edges': the quad column before) */
+          T[n + i] = w->tpat[2 * (ra * ng + k + i)];
+        n += len;
+      }
       k += len;
       continue;
     }
@@ -1329,7 +1371,8 @@ static size_t loop_points(tds_wetted_ws *w, double c, const int *restrict ec, si
       T[n] = ty[2 * (k == 0 ? ng - 1 : k - 1)];
       m = 1;
     } else {
-      m = column_edges(w->side, diag, ty, ng, k, e, (size_t)ec[last ? 0 : k + 1], ea, eb, T + n);
+      m = column_edges(w->side, diag, ty, ng, k, e, (size_t)ec[last ? 0 : k + 1], dgon, ea, eb,
+                       T + n);
     }
     cut_points(w, c, ea, eb, m, R + n);
     n += m;
@@ -1404,7 +1447,7 @@ static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_
    * (column 0, quad column 0, column 1) */
   int *ea = w->ea, *eb = w->eb;
   const unsigned char *ty = &w->ttype[2 * (ra * ng)];
-  size_t m0 = column_edges(sd, w->diag, ty, ng, 0, (size_t)ec[0], (size_t)ec[1], ea, eb, w->et);
+  size_t m0 = column_edges(sd, w->diag, ty, ng, 0, (size_t)ec[0], (size_t)ec[1], 1, ea, eb, w->et);
   ea[m0] = ec[1] * (int)ng + 1, eb[m0] = (ec[1] + 1) * (int)ng + 1; /* column 1's crossing */
   m0++;
   size_t i0 = 0;
@@ -1412,6 +1455,16 @@ static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_
     i0++;
   if (i0 == m0) /* cannot happen: that edge is on the loop */
     return 0;
+  /* without the diagonals (the walk passes them by): the walk's first
+   * point is the first kept one from i0 on in its sense */
+  int back = 0; /* (flipped, and the walk starts on a diagonal: the kept point before) */
+  if (!w->opts.diagonals) {
+    size_t kept = 0;
+    for (size_t i = 0; i < i0; i++)
+      kept += !quad_diagonal(w, ea[i], eb[i]);
+    back = w->flipped && quad_diagonal(w, ea[i0], eb[i0]);
+    i0 = kept;
+  }
   /* in the walk's order from i0: forward (the points in ring order, the
    * loop starting at point i0: lrot, read so by clip_loop), or backward
    * when flipped (the segment into a point then being the one that left
@@ -1419,12 +1472,15 @@ static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_
   size_t n;
   if (!w->flipped) {
     n = loop_points(w, c, ec, ra, ng, 1, w->lp, w->lt);
-    w->lrot = i0;
+    w->lrot = i0 < n ? i0 : 0;
   } else {
     tds_pt *R = w->rp, *lp = w->lp;
     const unsigned char *T = w->et;
     unsigned char *lt = w->lt;
     n = loop_points(w, c, ec, ra, ng, 1, R, w->et);
+    if (n == 0)
+      return 0;
+    i0 = back ? (i0 == 0 ? n - 1 : i0 - 1) : i0 < n ? i0 : 0;
     for (size_t i = 0, j = i0; i < n; i++, j = j ? j - 1 : n - 1)
       lp[i] = R[j];
     for (size_t i = 0, j = i0 + 1 == n ? 0 : i0 + 1; i < n; i++, j = j ? j - 1 : n - 1)
@@ -1605,7 +1661,7 @@ static long band_to_band(const tds_wetted_ws *w, const unsigned char *ty, size_t
     return -1; /* (2 cuts a band, and the crossing, in 64) */
   int ta[64], tb[64];
   unsigned char tt[64];
-  const size_t m = column_edges(w->side, w->diag, ty, ng, k, (size_t)e, (size_t)f, ta, tb, tt);
+  const size_t m = column_edges(w->side, w->diag, ty, ng, k, (size_t)e, (size_t)f, 1, ta, tb, tt);
   for (size_t i = 1; i < m; i++)
     ea[i - 1] = ta[i], eb[i - 1] = tb[i], T[i - 1] = tt[i];
   return (long)m - 1;
@@ -1665,6 +1721,18 @@ static int layout_loop_start(tds_wetted_ws *w, double c, size_t n, int *shortcut
       i0++;
     if (i0 == n)
       return 0;
+    if (!w->opts.diagonals) { /* the list less the diagonals; the walk starts at the first
+                               * kept point from i0 on */
+      size_t m = 0, r0 = 0;
+      for (size_t i = 0; i < n; i++) {
+        r0 += i == i0 ? m : 0;
+        if (quad_diagonal(w, w->ea[i], w->eb[i]))
+          continue;
+        w->ea[m] = w->ea[i], w->eb[m] = w->eb[i], w->lt[m] = w->lt[i];
+        m++;
+      }
+      n = m, i0 = r0 < m ? r0 : 0;
+    }
     cut_points(w, c, w->ea, w->eb, n, w->lp);
     w->lrot = i0;
     w->ln = n;

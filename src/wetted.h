@@ -21,6 +21,21 @@
  * position of G, i.e. from the centreplane when tcg = 0).  The section's x
  * (API) is the steady x1 of the plane plus lcg: "m forward of midship".
  *
+ * Quads.  The hull room's mesh is rings of vertices joined by quads, each
+ * split into two triangles along a diagonal (an arbitrary choice of the
+ * two).  A plane between two rings crosses a quad through two of its edges
+ * and, in the triangle mesh, its diagonal too: a point that depends on
+ * which diagonal was chosen and lies off the chord by the quad's twist.
+ * By default the section takes the edge crossings alone (the chord across
+ * the quad: the same resolution in girth as a section through a ring, and
+ * half the points); option diagonals = 1 keeps the diagonal points (the
+ * exact cut of the triangle mesh).  On the Series 60 at roll 10, pitch 2,
+ * yaw 3 degrees the two differ in area by 1e-4 or less of the section's,
+ * below the mesh's own error (up to 8e-4 against a mesh four times finer
+ * each way), which the default is as close to or closer; quads of a planar
+ * face (a box) give the same sections either way.  Meshes without the ring
+ * layout are cut triangle by triangle.
+ *
  * Clipping.  Each loop is clipped below (a) the calm water z = 0 (thesis)
  * or (b) the incident wave surface z = -η(x1, y, t) of wave.h.  A wet arc
  * runs from the intercept where the loop enters the water to the one where
@@ -153,6 +168,11 @@ typedef struct {
                        thesis's Table B.1 shows the upper part, T = 0.028 m, at
                        both ends).  The ring is continuous in the attitude and
                        equal to the cut at rest; the strip rooms use it. */
+  int diagonals;    /* 1: where the plane crosses a quad of the ring layout it cuts the
+                       quad's diagonal too, a section point (the exact cut of the
+                       triangle mesh).  Default 0: the quad is cut along the chord
+                       between its edge crossings, the diagonal passed by (see
+                       "Quads" above). */
 } tds_wetted_opts;
 
 void tds_wetted_opts_default(tds_wetted_opts *o);

@@ -23,6 +23,10 @@
 #include "trig.h"
 #include "wetted.h"
 
+/* The route tests' workspaces cut the quads' diagonals too (option
+ * diagonals) when set; their ids then end in "d" (hull_tag). */
+static int g_diagonals;
+
 static tds_hull *load(const char *path)
 {
   tds_hull_opts o;
@@ -818,7 +822,6 @@ static void test_s60_submerged(const tds_hull *h)
   tds_hydro_compute(h, xi, &hy, &e);
   double lo, hi;
   x1_extent(tds_hull_mesh(h), xi, &lo, &hi);
-  double v1 = section_volume(w, xi, NULL, 0, lo, hi, 200, &tmp, NULL);
   double v2 = section_volume(w, xi, NULL, 0, lo, hi, 400, &tmp, NULL);
   tds_hydro up;
   deg(xi, 0, 0, 3, 0, 0, 0);
@@ -828,11 +831,127 @@ static void test_s60_submerged(const tds_hull *h)
    * A(x1) where the plane passes the ends); 401 planes: 1e-4. */
   check_rel("wetted-s60-700", hy.volume, up.volume, 1e-12, "submerged Series 60: mesh volume turned (30, 25, 35 deg) = upright");
   check_rel("wetted-s60-701", v2, hy.volume, 1e-4, "submerged Series 60 turned: volume from 401 sections = mesh volume");
-  check_true("wetted-s60-702", fabs(v2 - hy.volume) < fabs(v1 - hy.volume),
-             "halving the plane spacing reduces the error (%.2e -> %.2e)", fabs(v1 / hy.volume - 1),
-             fabs(v2 / hy.volume - 1));
+  /* The sections converge to the mesh's volume when they are the triangle
+   * mesh's exact cuts (option diagonals); by default each quad is cut along
+   * its chord, and they converge to that surface's, 1.4e-5 away here: a
+   * bound of the order of the quads' twist, checked below (703). */
+  tds_wetted_opts o;
+  tds_wetted_opts_default(&o);
+  o.diagonals = 1;
+  tds_wetted_set_opts(w, &o);
+  deg(xi, 0, 0, 3, 30, 25, 35);
+  double d1 = section_volume(w, xi, NULL, 0, lo, hi, 200, &tmp, NULL);
+  double d2 = section_volume(w, xi, NULL, 0, lo, hi, 400, &tmp, NULL);
+  check_true("wetted-s60-702", fabs(d2 - hy.volume) < fabs(d1 - hy.volume),
+             "cutting the diagonals too: halving the plane spacing reduces the error (%.2e -> %.2e)",
+             fabs(d1 / hy.volume - 1), fabs(d2 / hy.volume - 1));
+  check_rel("wetted-s60-703", v2, d2, 5e-5,
+            "submerged Series 60 turned: volume from 401 sections, quads cut along their chords = cutting the diagonals too");
   tds_section_release(&tmp);
   tds_wetted_ws_free(w);
+}
+
+/* A box's quads are planar: the diagonal points lie on the chords, and
+ * the sections are the same (to rounding) with or without them, turned
+ * every way and heeled past the deck edge. */
+static void test_box_chords(const tds_hull *h)
+{
+  tds_wetted_ws *w0 = tds_wetted_ws_new(h), *w1 = tds_wetted_ws_new(h);
+  if (w0 && w1) {
+    tds_wetted_opts o;
+    tds_wetted_opts_default(&o);
+    o.diagonals = 1;
+    tds_wetted_set_opts(w1, &o);
+    double worst = 0, scale = 0;
+    int taken = 0;
+    tds_error e;
+    for (int a = 0; a < 40; a++) {
+      double xi[6];
+      deg(xi, 0, 0.3 * sin(a), 0.4 * cos(3 * a), 50 * sin(2 * a), 12 * cos(a), 30 * sin(5 * a));
+      const tds_wetted_info *i0, *i1;
+      tds_wetted_sections(w0, xi, NULL, 0, NULL, NULL, &i0, &e);
+      tds_wetted_sections(w1, xi, NULL, 0, NULL, NULL, &i1, &e);
+      for (size_t i = 0; i < tds_wetted_nsections(w0); i++) {
+        const double d[3] = {i0[i].props.area - i1[i].props.area,
+                             i0[i].props.area * i0[i].props.cy - i1[i].props.area * i1[i].props.cy,
+                             i0[i].props.area * i0[i].props.cz - i1[i].props.area * i1[i].props.cz};
+        for (int q = 0; q < 3; q++)
+          worst = fmax(worst, fabs(d[q]));
+        scale = fmax(scale, i1[i].props.area);
+        taken += i1[i].props.area > 0;
+      }
+    }
+    check_true("wetted-chord-box", taken > 400 && worst <= 1e-12 * scale,
+               "box turned every way (%d wet sections): areas and moments the same with or without the "
+               "diagonal points (largest difference %.1e of the largest area)", taken, worst / scale);
+  }
+  tds_wetted_ws_free(w0);
+  tds_wetted_ws_free(w1);
+}
+
+/* Quads cut along their chords (the default) or through their diagonals
+ * too (the triangle mesh's exact cut), against the same hull meshed twice
+ * as finely each way (81 waterlines, 8 rings a section interval), at three
+ * attitudes that cut across the rings (roll/pitch/yaw with heave, Appendix
+ * A's pitch and yaw 20, the first in a steep bow-quartering wave).  Summed
+ * over the 21 sections, the default's area error is no larger than the
+ * diagonal cut's (measured 0.84-0.87 of it), the two differ by well under
+ * the mesh's own error (measured 0.22-0.26 of it; bound 0.5), and the
+ * default needs fewer points (measured 0.56; bound 0.7). */
+static void test_s60_chords(const tds_hull *h)
+{
+  tds_hull_opts ho;
+  tds_hull_opts_default(&ho);
+  ho.waterlines = 81, ho.refine = 8;
+  tds_hull *hf = NULL;
+  tds_error e;
+  if (tds_hull_load("hulls/series60.hull", &ho, &hf, &e) != TDS_OK) {
+    check_true("wetted-chord-000", 0, "fine Series 60: %s", e.msg);
+    return;
+  }
+  tds_wetted_ws *w0 = tds_wetted_ws_new(h), *w1 = tds_wetted_ws_new(h), *wf = tds_wetted_ws_new(hf);
+  if (w0 && w1 && wf) {
+    tds_wetted_opts o;
+    tds_wetted_opts_default(&o);
+    o.diagonals = 1;
+    tds_wetted_set_opts(w1, &o);
+    tds_wetted_set_opts(wf, &o);
+    const double L = tds_hull_lpp(h);
+    tds_wave wv;
+    tds_wave_init(&wv, L / 50, sqrt(9.81 * 2 * TDS_PI / L), 135 * TDS_DEG, 1.1, 9.81, &e);
+    static const double att[3][5] = {{0.01, 0.005, 10, 2, 3}, {0, 0, 0, 20, 20}, {0.01, 0.005, 10, 2, 3}};
+    static const char *name[3] = {"roll 10 pitch 2 yaw 3", "pitch 20 yaw 20", "roll 10 pitch 2 yaw 3 in a wave"};
+    for (int k = 0; k < 3; k++) {
+      double xi[6];
+      deg(xi, 0, att[k][0], att[k][1], att[k][2], att[k][3], att[k][4]);
+      const tds_wave *wp = k == 2 ? &wv : NULL;
+      const tds_section *s0, *s1;
+      const tds_wetted_info *i0, *i1, *f;
+      tds_wetted_sections(w0, xi, wp, 0.3, &s0, NULL, &i0, &e);
+      tds_wetted_sections(w1, xi, wp, 0.3, &s1, NULL, &i1, &e);
+      tds_wetted_sections(wf, xi, wp, 0.3, NULL, NULL, &f, &e);
+      double e0 = 0, e1 = 0, d = 0;
+      size_t n0 = 0, n1 = 0;
+      for (size_t i = 0; i < tds_wetted_nsections(w0); i++) {
+        e0 += fabs(i0[i].props.area - f[i].props.area);
+        e1 += fabs(i1[i].props.area - f[i].props.area);
+        d += fabs(i0[i].props.area - i1[i].props.area);
+        n0 += s0[i].n, n1 += s1[i].n;
+      }
+      char id[64];
+      snprintf(id, sizeof id, "wetted-chord-%d01", k);
+      check_true(id, e0 <= e1 && e1 > 0,
+                 "%s: area error against the mesh twice as fine, chords %.3e <= diagonals %.3e m^2", name[k], e0, e1);
+      snprintf(id, sizeof id, "wetted-chord-%d02", k);
+      check_true(id, d < 0.5 * e1, "%s: chords - diagonals %.3e m^2 < half the mesh's error %.3e", name[k], d, e1);
+      snprintf(id, sizeof id, "wetted-chord-%d03", k);
+      check_true(id, n0 < 0.7 * n1, "%s: points %zu with chords, %zu with diagonals", name[k], n0, n1);
+    }
+  }
+  tds_wetted_ws_free(w0);
+  tds_wetted_ws_free(w1);
+  tds_wetted_ws_free(wf);
+  tds_hull_free(hf);
 }
 
 /* Robustness sweep, Appendix A's range: pitch and yaw 0..50, roll 0..60. */
@@ -1290,6 +1409,8 @@ static int route_pair_open(const char *path, const char *id, route_pair *rp)
   }
   tds_wetted_opts o;
   tds_wetted_opts_default(&o);
+  o.diagonals = g_diagonals;
+  tds_wetted_set_opts(rp->w, &o);
   o.walk_only = 1;
   tds_wetted_set_opts(rp->w2, &o);
   rp->L = tds_hull_lpp(rp->h), rp->T = tds_hull_loading(rp->h)->draught;
@@ -1330,7 +1451,12 @@ static void route_compare(const route_pair *rp, const double xi[6], const tds_wa
 
 static const char *hull_tag(const char *path)
 {
-  return strstr(path, "box") ? "box" : strstr(path, "wig") ? "wigley" : "s60";
+  const char *t = strstr(path, "box") ? "box" : strstr(path, "wig") ? "wigley" : "s60";
+  if (!g_diagonals)
+    return t;
+  static char buf[16];
+  snprintf(buf, sizeof buf, "%sd", t);
+  return buf;
 }
 
 /* The mirror-half route (a symmetric hull at a symmetric attitude, calm
@@ -1531,6 +1657,8 @@ static void test_single(const char *path)
     if (tds_wetted_ws_create(&g, &f1, &e) == TDS_OK && tds_wetted_ws_create(&g, &f2, &e) == TDS_OK) {
       tds_wetted_opts o;
       tds_wetted_opts_default(&o);
+      o.diagonals = g_diagonals;
+      tds_wetted_set_opts(f1, &o);
       o.walk_only = 1;
       tds_wetted_set_opts(f2, &o);
       single_sweep(f1, f2, rp.L, rp.T, &ftaken, &fsame);
@@ -1975,6 +2103,7 @@ int main(void)
     test_box_submerged(box);
     test_box_wave(box);
     test_box_wave_heeled(box);
+    test_box_chords(box);
   }
   tds_hull_free(box);
   tds_hull *s60 = load("hulls/series60.hull");
@@ -1982,6 +2111,7 @@ int main(void)
     test_s60_tableB1(s60);
     test_s60_translation(s60);
     test_s60_submerged(s60);
+    test_s60_chords(s60);
     test_api(s60);
   }
   tds_hull_free(s60);
@@ -2013,6 +2143,13 @@ int main(void)
   test_contours("hulls/box.hull");
   test_contours("hulls/wigley.hull");
   test_contours("hulls/series60.hull");
+  /* the shortcuts against the walk also when both cut the diagonals */
+  g_diagonals = 1;
+  test_mirror("hulls/series60.hull");
+  test_single("hulls/wigley.hull");
+  test_single("hulls/series60.hull");
+  test_cap("hulls/series60.hull");
+  g_diagonals = 0;
   test_isa();
   return check_summary();
 }
