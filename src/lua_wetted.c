@@ -134,17 +134,17 @@ static void push_info(lua_State *L, const tds_wetted_info *in, size_t index)
   lua_setfield(L, -2, "flags");
 }
 
-/* hull:wetted{surge=, sway=, heave=, roll=, pitch=, yaw=, wave = {...}, hydro = false}
- * -> sections (array of Sections 1 = FP .. n = AP), info (array of tables) */
+/* hull:wetted{surge=, sway=, heave=, roll=, pitch=, yaw=, wave = {...}, hydro = false,
+ * diagonals = false} -> sections (array of Sections 1 = FP .. n = AP), info (array of tables) */
 static int hull_wetted(lua_State *L)
 {
   static const char *const keys[] = {"surge", "sway", "heave", "roll", "pitch", "yaw",
-                                     "wave", "hydro", NULL};
+                                     "wave", "hydro", "diagonals", NULL};
   tds_hull *h = tdslua_checkhull(L, 1);
   double xi[6];
   tds_wave wave;
   double t = 0;
-  int has_wave = 0, hydro = 0;
+  int has_wave = 0, hydro = 0, diagonals = 0;
   if (!lua_isnoneornil(L, 2)) {
     luaL_checktype(L, 2, LUA_TTABLE);
     tdslua_checkkeys(L, 2, keys);
@@ -156,9 +156,16 @@ static int hull_wetted(lua_State *L)
     lua_getfield(L, 2, "hydro");
     hydro = lua_toboolean(L, -1);
     lua_pop(L, 1);
+    lua_getfield(L, 2, "diagonals");
+    diagonals = lua_toboolean(L, -1);
+    lua_pop(L, 1);
   }
   tdslua_checkattitude(L, 2, xi);
   tds_wetted_ws *w = hull_ws(L, h);
+  tds_wetted_opts o; /* (the cached workspace's options: this call's) */
+  tds_wetted_opts_default(&o);
+  o.diagonals = diagonals;
+  tds_wetted_set_opts(w, &o);
   const tds_section *sec, *hyd;
   const tds_wetted_info *info;
   tds_error err;

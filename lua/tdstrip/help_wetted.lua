@@ -4,7 +4,7 @@ local R = "wetted"
 
 help.register{
   name = "Hull:wetted", room = R,
-  signature = "hull:wetted{surge=, sway=, heave=, roll=, pitch=, yaw= [, wave = {...}] [, hydro = true]}",
+  signature = "hull:wetted{surge=, sway=, heave=, roll=, pitch=, yaw= [, wave = {...}] [, hydro = true] [, diagonals = true]}",
   summary = "The wetted equivalent sections at an attitude (thesis §4.3), in calm water or a wave.",
   text = [[
     Cuts the hull mesh with the reference planes (4.1): planes across the
@@ -20,7 +20,10 @@ help.register{
     - x2 sin mu)), x1 from G, crest at G at t = 0.  hydro = true returns the
     hydrodynamic contours instead: each turned so the chord between its
     intercepts lies on z = 0 (what the mapping needs; identical in calm
-    water).  A dry section has no points and the flag "dry"; other flags:
+    water).  diagonals = true keeps the points where the plane crosses the
+    mesh quads' diagonals (the triangle mesh's exact cut; by default each
+    quad is cut along the chord between its edge crossings: half the points
+    at pitch and yaw, areas within about 1e-4).  A dry section has no points and the flag "dry"; other flags:
     deck_wet, multipiece (the largest piece kept), end_cap, submerged, wave.]],
   units = "m, degrees, s, rad/s",
   returns = "sections (array of Sections 1 = FP .. n = AP), info (array: index, x, x1, beam, draught, "

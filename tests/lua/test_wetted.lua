@@ -72,6 +72,30 @@ local _, si = s60:wetted{roll = 20}
 check.rel("lua-wetted-150", si[10].beam, 0.4629, 0.01, "Series 60 section 10 at 20 deg: beam (Table B.1)")
 check.rel("lua-wetted-151", si[10].area, 0.07431, 0.03, "Series 60 section 10 at 20 deg: area (Table B.1, 1.3 % fairing diff)")
 
+-- diagonals = true: the quads' diagonal points too (the triangle mesh's exact
+-- cut).  Upright the planes lie on rings (no diagonal is crossed): the same
+-- sections; at roll 10 pitch 2 yaw 3 about twice the points, the areas within
+-- 1e-3 of the largest section's of each other (measured 1.1e-4;
+-- tests/test_wetted.c's wetted-chord-* compare both with a finer mesh)
+do
+  local att = {roll = 10, pitch = 2, yaw = 3}
+  local s0, i0 = s60:wetted(att)
+  att.diagonals = true
+  local s1, i1 = s60:wetted(att)
+  local n0, n1, worst, amax = 0, 0, 0, 0
+  for i = 1, 21 do
+    n0, n1 = n0 + #s0[i], n1 + #s1[i]
+    worst, amax = math.max(worst, math.abs(i0[i].area - i1[i].area)), math.max(amax, i1[i].area)
+  end
+  check.truthy("lua-wetted-170", n1 > 1.6 * n0, ("points %d with diagonals, %d without"):format(n1, n0))
+  check.abs("lua-wetted-171", worst / amax, 0, 1e-3, "areas with and without the diagonal points")
+  local u0 = s60:wetted{heave = 0.001}
+  local u1 = s60:wetted{heave = 0.001, diagonals = true}
+  local same = true
+  for i = 1, 21 do same = same and #u0[i] == #u1[i] and u0[i]:props().area == u1[i]:props().area end
+  check.truthy("lua-wetted-172", same, "upright: the same sections with or without diagonals")
+end
+
 -- GZ: wall-sided box up to deck-edge immersion (34.9 deg)
 local KB, BM = T / 2, B * B / (12 * T)
 local GM = KB + BM - KG
