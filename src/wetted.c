@@ -19,6 +19,8 @@
 #include "vecext.h"
 
 enum { SEG_DECK = 1, SEG_CAP = 2 }; /* what a contour segment lies on */
+/* (marks a quad's diagonal in the cap loops' edge lists, never in a loop's types) */
+#define SEG_DIAG 0x80u
 
 typedef struct {
   size_t start, n; /* points in the arc buffer */
@@ -1254,12 +1256,12 @@ static size_t column_edges(const unsigned char *restrict sd, const unsigned char
   ea[n] = (int)(e * ng + k), eb[n] = (int)((e + 1) * ng + k);
   et[n++] = ty[2 * (k == 0 ? ng - 1 : k - 1)];
   const size_t q = k, q1 = k + 1 < ng ? k + 1 : 0;
-  const unsigned char u = ty[2 * q];
+  const unsigned char u = ty[2 * q], ud = dgon == 2 ? (unsigned char)(u | SEG_DIAG) : u;
   const int dg = diag[q];
   if (f == e) { /* the common case: ring e is + at both columns, ring e+1 - */
     if (dgon) {
       ea[n] = (int)(e * ng + (dg ? q1 : q)), eb[n] = (int)((e + 1) * ng + (dg ? q : q1));
-      et[n++] = u;
+      et[n++] = ud;
     }
     return n;
   }
@@ -1267,7 +1269,7 @@ static size_t column_edges(const unsigned char *restrict sd, const unsigned char
     size_t pa = r * ng + (dg ? q1 : q), pb = (r + 1) * ng + (dg ? q : q1); /* the diagonal */
     if (dgon && sd[pa] != sd[pb]) {
       int plus = sd[pa];
-      ea[n] = (int)(plus ? pa : pb), eb[n] = (int)(plus ? pb : pa), et[n++] = u;
+      ea[n] = (int)(plus ? pa : pb), eb[n] = (int)(plus ? pb : pa), et[n++] = ud;
     }
     if (r == f)
       break;
@@ -1654,14 +1656,14 @@ static long band_to_band(const tds_wetted_ws *w, const unsigned char *ty, size_t
   const int dg = w->diag[k];
   if (e == f) {
     ea[0] = (int)((size_t)e * ng + (dg ? q1 : k)), eb[0] = (int)((size_t)(e + 1) * ng + (dg ? k : q1));
-    T[0] = ty[2 * k];
+    T[0] = (unsigned char)(ty[2 * k] | SEG_DIAG);
     return 1;
   }
   if ((e > f ? e - f : f - e) + 2 > 30)
     return -1; /* (2 cuts a band, and the crossing, in 64) */
   int ta[64], tb[64];
   unsigned char tt[64];
-  const size_t m = column_edges(w->side, w->diag, ty, ng, k, (size_t)e, (size_t)f, 1, ta, tb, tt);
+  const size_t m = column_edges(w->side, w->diag, ty, ng, k, (size_t)e, (size_t)f, 2, ta, tb, tt);
   for (size_t i = 1; i < m; i++)
     ea[i - 1] = ta[i], eb[i - 1] = tb[i], T[i - 1] = tt[i];
   return (long)m - 1;
@@ -1681,7 +1683,7 @@ static void quad_cuts(const unsigned char *sd, size_t ng, size_t q, size_t q1, i
     size_t pa = (size_t)r * ng + (dg ? q1 : q), pb = (size_t)(r + 1) * ng + (dg ? q : q1);
     if (sd[pa] != sd[pb]) {
       const int plus = sd[pa];
-      ea[m] = (int)(plus ? pa : pb), eb[m] = (int)(plus ? pb : pa), T[m++] = u;
+      ea[m] = (int)(plus ? pa : pb), eb[m] = (int)(plus ? pb : pa), T[m++] = (unsigned char)(u | SEG_DIAG);
     }
     if (r == r1 && !edge_after)
       break;
@@ -1721,17 +1723,19 @@ static int layout_loop_start(tds_wetted_ws *w, double c, size_t n, int *shortcut
       i0++;
     if (i0 == n)
       return 0;
+    unsigned char *lt = w->lt; /* (the diagonals marked SEG_DIAG) */
     if (!w->opts.diagonals) { /* the list less the diagonals; the walk starts at the first
                                * kept point from i0 on */
       size_t m = 0, r0 = 0;
       for (size_t i = 0; i < n; i++) {
         r0 += i == i0 ? m : 0;
-        if (quad_diagonal(w, w->ea[i], w->eb[i]))
-          continue;
-        w->ea[m] = w->ea[i], w->eb[m] = w->eb[i], w->lt[m] = w->lt[i];
-        m++;
+        w->ea[m] = w->ea[i], w->eb[m] = w->eb[i], lt[m] = lt[i];
+        m += !(lt[i] & SEG_DIAG);
       }
       n = m, i0 = r0 < m ? r0 : 0;
+    } else {
+      for (size_t i = 0; i < n; i++)
+        lt[i] &= (unsigned char)~SEG_DIAG;
     }
     cut_points(w, c, w->ea, w->eb, n, w->lp);
     w->lrot = i0;
