@@ -73,6 +73,7 @@ struct tds_wetted_ws {
   unsigned char *tpat;  /* band r's loop segment types in ring order: 2 (r ng) + 2k the
                          * segment into column k's crossing (quad column k-1's, ng-1's
                          * for k = 0), + 2k + 1 into quad column k's diagonal cut */
+  unsigned char *tcol;  /* (in tpat's block) r ng + k: the segment into column k's crossing */
   size_t nring, ng;
   double *rbox;         /* 6 per ring */
   double *rlo, *rhi;    /* per attitude: N'.x' range of each ring */
@@ -496,7 +497,8 @@ int tds_wetted_ws_create(const tds_wetted_geom *g, tds_wetted_ws **out, tds_erro
     }
     for (size_t v = 0; v < m->nvert; v++)
       w->rx[v] = m->xyz[3 * v], w->ry[v] = m->xyz[3 * v + 1], w->rz[v] = m->xyz[3 * v + 2];
-    w->tpat = malloc(2 * (nr - 1) * ngv);
+    w->tpat = malloc(3 * (nr - 1) * ngv);
+    w->tcol = w->tpat ? w->tpat + 2 * (nr - 1) * ngv : NULL;
     const size_t nwd = (ngv + 63) / 64;
     w->rune = malloc(2 * nwd * sizeof *w->rune);
     w->runh = w->rune ? w->rune + nwd : NULL;
@@ -510,6 +512,7 @@ int tds_wetted_ws_create(const tds_wetted_geom *g, tds_wetted_ws **out, tds_erro
         const unsigned char *ty = &w->ttype[2 * (r * ngv)];
         w->tpat[2 * (r * ngv + k)] = ty[2 * (k == 0 ? ngv - 1 : k - 1)];
         w->tpat[2 * (r * ngv + k) + 1] = ty[2 * k];
+        w->tcol[r * ngv + k] = ty[2 * (k == 0 ? ngv - 1 : k - 1)];
       }
     /* Port-starboard mirror symmetry of the rings and the quads' diagonals,
      * exactly (the hull room builds the port half as the starboard one's
@@ -1356,8 +1359,7 @@ static size_t loop_points(tds_wetted_ws *w, double c, const int *restrict ec, si
         memcpy(T + n, &w->tpat[2 * (ra * ng + k)], 2 * len); /* (ty's, in ring order) */
         n += 2 * len;
       } else {
-        for (size_t i = 0; i < len; i++) /* (the column edges': the quad column before) */
-          T[n + i] = w->tpat[2 * (ra * ng + k + i)];
+        memcpy(T + n, &w->tcol[ra * ng + k], len); /* (the quad column before each) */
         n += len;
       }
       k += len;
