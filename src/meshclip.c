@@ -217,10 +217,11 @@ static void cut_flush(cut_chunk *ch, const double *p0, const tds_meshclip_plane 
   ch->n = 0;
 }
 
-/* Cut triangle ix (corner k wet: w[k], 1 or 2 of them) into the chunk. */
-static void cut_push(cut_chunk *ch, const double *xyz, const int *ix, const int w[3],
-                     const double *pt, const double *p0, const tds_meshclip_plane *pl,
-                     tds_meshclip_result *r)
+/* Cut triangle ix (corner k wet: w[k], 1 or 2 of them) into the chunk,
+ * flushed when full (the store inline, the flush not: it is rare). */
+static inline void cut_push(cut_chunk *ch, const double *xyz, const int *ix, const int w[3],
+                            const double *pt, const double *p0, const tds_meshclip_plane *pl,
+                            tds_meshclip_result *r)
 {
   const int wet = w[0] + w[1] + w[2];
   const int i = wet == 1 ? (w[0] ? 0 : w[1] ? 1 : 2) : (w[0] ? (w[1] ? 2 : 1) : 0);
