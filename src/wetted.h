@@ -30,11 +30,14 @@
  * the quad: the same resolution in girth as a section through a ring, and
  * half the points); option diagonals = 1 keeps the diagonal points (the
  * exact cut of the triangle mesh).  On the Series 60 at roll 10, pitch 2,
- * yaw 3 degrees the two differ in area by 1e-4 or less of the section's,
- * below the mesh's own error (up to 8e-4 against a mesh four times finer
- * each way), which the default is as close to or closer; quads of a planar
- * face (a box) give the same sections either way.  Meshes without the ring
- * layout are cut triangle by triangle.
+ * yaw 3 degrees the two differ in area by 1.1e-4 of the largest section's
+ * or less (4e-4 of a bow section's own; a sliver at the stem, 0.2 % of the
+ * largest, by 2 % of its own), about a quarter of the mesh's own error
+ * against a mesh twice as fine each way, and summed over the sections the
+ * default is the closer of the two to it (0.84-0.87 of the other's error;
+ * tests wetted-chord-*); quads of a planar face (a box) give the same
+ * sections either way.  Meshes without the ring layout are cut triangle
+ * by triangle.
  *
  * Clipping.  Each loop is clipped below (a) the calm water z = 0 (thesis)
  * or (b) the incident wave surface z = -η(x1, y, t) of wave.h.  A wet arc
