@@ -565,9 +565,9 @@ static void depths(const tds_meshclip_bands *b, size_t v0, size_t n, double n0, 
 {
   const double *restrict x = b->sx + v0, *restrict y = b->sy + v0, *restrict z = b->sz + v0;
   unsigned char *restrict f = wf + v0;
-  if (!dist) { /* the flags only */
+  if (!dist) { /* the flags only: s - c > 0 is s > c (x - y is 0 only when x = y) */
     for (size_t i = 0; i < n; i++)
-      f[i] = n0 * x[i] + n1 * y[i] + n2 * z[i] - c > 0;
+      f[i] = n0 * x[i] + n1 * y[i] + n2 * z[i] > c;
     return;
   }
   double *restrict d = dist + v0;
