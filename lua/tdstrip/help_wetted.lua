@@ -23,8 +23,9 @@ help.register{
     water).  diagonals = true keeps the points where the plane crosses the
     mesh quads' diagonals (the triangle mesh's exact cut; by default each
     quad is cut along the chord between its edge crossings: half the points
-    at pitch and yaw, areas within about 1e-4).  A dry section has no points and the flag "dry"; other flags:
-    deck_wet, multipiece (the largest piece kept), end_cap, submerged, wave.]],
+    at pitch and yaw, areas within about 1e-4 of the largest section's).  A
+    dry section has no points and the flag "dry"; other flags: deck_wet,
+    multipiece (the largest piece kept), end_cap, submerged, wave.]],
   units = "m, degrees, s, rad/s",
   returns = "sections (array of Sections 1 = FP .. n = AP), info (array: index, x, x1, beam, draught, "
     .. "area, cy, cz, y_port, z_port, y_stbd, z_stbd, girth, loops, pieces, area_dropped, "
