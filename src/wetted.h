@@ -33,10 +33,12 @@
  * yaw 3 degrees the two differ in area by 1.1e-4 of the largest section's
  * or less (4e-4 of a bow section's own; a sliver at the stem, 0.2 % of the
  * largest, by 2 % of its own), about a quarter of the mesh's own error
- * against a mesh twice as fine each way, and summed over the sections the
- * default is the closer of the two to it (0.84-0.87 of the other's error;
- * tests wetted-chord-*); quads of a planar face (a box) give the same
- * sections either way.  Meshes without the ring layout are cut triangle
+ * against a mesh twice as fine each way.  The two are about as accurate:
+ * summed over the sections, the default's error against that mesh is
+ * 0.84-0.87 of the diagonal cut's at that attitude, Appendix A's and in
+ * a wave, and 0.8-1.24 times it, 0.98-1.0 on average, over random
+ * attitudes on the Series 60 and the Wigley hull (tests wetted-chord-*);
+ * quads of a planar face (a box) give the same sections either way.  Meshes without the ring layout are cut triangle
  * by triangle.
  *
  * Clipping.  Each loop is clipped below (a) the calm water z = 0 (thesis)

@@ -947,6 +947,36 @@ static void test_s60_chords(const tds_hull *h)
       snprintf(id, sizeof id, "wetted-chord-%d03", k);
       check_true(id, n0 < 0.7 * n1, "%s: points %zu with chords, %zu with diagonals", name[k], n0, n1);
     }
+    /* Over 100 attitudes spread through roll +-30, pitch +-10, yaw +-20 deg
+     * and heave +-0.15 T the two are about as accurate: the ratio of their
+     * summed errors against the finer mesh (chords / diagonals) measured
+     * mean 0.996, worst 1.20 (bounds: mean 1.05, worst 1.4); their
+     * difference at most 0.34 of the diagonal cut's error (bound 0.5). */
+    const double T = tds_hull_loading(h)->draught;
+    double rsum = 0, rmax = 0, dmax = 0;
+    const int na = 100;
+    for (int a = 0; a < na; a++) {
+      const double r[4] = {sin(1.3 * a + 0.2), sin(2.9 * a + 1.1), sin(4.7 * a + 0.5), sin(6.1 * a + 2.3)};
+      double xi[6];
+      deg(xi, 0, 0, 0.15 * T * r[3], 30 * r[0], 10 * r[1], 20 * r[2]);
+      const tds_wetted_info *i0, *i1, *f;
+      tds_wetted_sections(w0, xi, NULL, 0, NULL, NULL, &i0, &e);
+      tds_wetted_sections(w1, xi, NULL, 0, NULL, NULL, &i1, &e);
+      tds_wetted_sections(wf, xi, NULL, 0, NULL, NULL, &f, &e);
+      double e0 = 0, e1 = 0, d = 0;
+      for (size_t i = 0; i < tds_wetted_nsections(w0); i++) {
+        e0 += fabs(i0[i].props.area - f[i].props.area);
+        e1 += fabs(i1[i].props.area - f[i].props.area);
+        d += fabs(i0[i].props.area - i1[i].props.area);
+      }
+      const double q = e0 / fmax(e1, 1e-300);
+      rsum += q, rmax = fmax(rmax, q), dmax = fmax(dmax, d / fmax(e1, 1e-300));
+    }
+    check_true("wetted-chord-300", rsum / na <= 1.05 && rmax <= 1.4,
+               "%d attitudes: area error against the mesh twice as fine, chords / diagonals mean %.3f, worst %.3f",
+               na, rsum / na, rmax);
+    check_true("wetted-chord-301", dmax <= 0.5,
+               "%d attitudes: chords - diagonals at most %.3f of the diagonal cut's error", na, dmax);
   }
   tds_wetted_ws_free(w0);
   tds_wetted_ws_free(w1);
