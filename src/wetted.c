@@ -19,7 +19,7 @@
 #include "vecext.h"
 
 enum { SEG_DECK = 1, SEG_CAP = 2 }; /* what a contour segment lies on */
-/* (marks a quad's diagonal in the cap loops' edge lists, never in a loop's types) */
+/* (marks a quad's diagonal in the layout routes' edge lists, never in a loop's types) */
 #define SEG_DIAG 0x80u
 
 typedef struct {
@@ -1014,10 +1014,9 @@ static int band_loop(tds_wetted_ws *w, size_t r, double c)
     return TDS_ENOMEM;
   size_t base = r * ng;
   if (!w->opts.diagonals) { /* the column edges alone */
-    for (size_t k = 0; k < ng; k++) {
+    for (size_t k = 0; k < ng; k++)
       w->lp[k] = cut_point(w, base + k, base + ng + k, c);
-      w->lt[k] = k == 0 ? w->ttype[2 * (base + ng - 1)] : w->ttype[2 * (base + k - 1)];
-    }
+    memcpy(w->lt, &w->tcol[base], ng);
     set_one_loop(w, ng);
     return TDS_OK;
   }
@@ -1249,7 +1248,8 @@ static const int *column_bands(tds_wetted_ws *w, size_t ra, size_t rb, size_t kn
  * deck quad column ng-1, crosses): the band's diagonal where its ends
  * differ in side, the ring edges between (the cut crosses each quad once,
  * as along a column the sides fall only once); + ends first, with the type
- * of the segment into each.  Returns the count. */
+ * of the segment into each.  The diagonals: dgon 0 left out (the chord
+ * cut), 1 in, 2 in and marked SEG_DIAG in their type.  Returns the count. */
 static size_t column_edges(const unsigned char *restrict sd, const unsigned char *restrict diag,
                            const unsigned char *restrict ty, size_t ng, size_t k, size_t e,
                            size_t f, int dgon, int *restrict ea, int *restrict eb,
@@ -1451,9 +1451,9 @@ static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_
    * (column 0, quad column 0, column 1) */
   int *ea = w->ea, *eb = w->eb;
   const unsigned char *ty = &w->ttype[2 * (ra * ng)];
-  size_t m0 = column_edges(sd, w->diag, ty, ng, 0, (size_t)ec[0], (size_t)ec[1], 1, ea, eb, w->et);
+  size_t m0 = column_edges(sd, w->diag, ty, ng, 0, (size_t)ec[0], (size_t)ec[1], 2, ea, eb, w->et);
   ea[m0] = ec[1] * (int)ng + 1, eb[m0] = (ec[1] + 1) * (int)ng + 1; /* column 1's crossing */
-  m0++;
+  w->et[m0++] = 0; /* (its type unused: only the diagonals' marks are read) */
   size_t i0 = 0;
   while (i0 < m0 && !(ea[i0] == A && eb[i0] == B))
     i0++;
@@ -1465,8 +1465,8 @@ static int single_loop(tds_wetted_ws *w, double c, int tie, size_t gfirst, size_
   if (!w->opts.diagonals) {
     size_t kept = 0;
     for (size_t i = 0; i < i0; i++)
-      kept += !quad_diagonal(w, ea[i], eb[i]);
-    back = w->flipped && quad_diagonal(w, ea[i0], eb[i0]);
+      kept += !(w->et[i] & SEG_DIAG);
+    back = w->flipped && (w->et[i0] & SEG_DIAG);
     i0 = kept;
   }
   /* in the walk's order from i0: forward (the points in ring order, the

@@ -1713,6 +1713,43 @@ static void test_single(const char *path)
   route_pair_close(&rp);
 }
 
+/* The ring-band route (shortcut 1: a plane between two rings, only off
+ * the section stations, e.g. tds_wetted_cut at any x) against the walk,
+ * bit for bit: 400 planes along the hull at roll -20..20 and small pitch
+ * and yaw. */
+static void test_band(const char *path)
+{
+  route_pair rp;
+  if (!route_pair_open(path, "wetted-band-000", &rp))
+    return;
+  tds_section s1, s2;
+  tds_section_init(&s1, 256);
+  tds_section_init(&s2, 256);
+  int taken = 0, same = 1;
+  tds_error e;
+  for (int k = 0; k < 400; k++) {
+    double xi[6];
+    deg(xi, 0, 0, 0.002 * rp.T * (k % 9), k % 41 - 20, 0.05 * (k % 7 - 3), 0.03 * (k % 5 - 2));
+    const double x = rp.L * (-0.46 + 0.92 * k / 400.0) + 0.004 * rp.L;
+    tds_wetted_info i1, i2;
+    tds_wetted_cut(rp.w, xi, NULL, 0, x, &s1, &i1, &e);
+    tds_wetted_cut(rp.w2, xi, NULL, 0, x, &s2, &i2, &e);
+    if (i1.shortcut != 1)
+      continue;
+    taken++;
+    same &= s1.n == s2.n && s1.flags == s2.flags && i1.props.area == i2.props.area;
+    for (size_t q = 0; same && q < s1.n; q++)
+      same = s1.p[q].y == s2.p[q].y && s1.p[q].z == s2.p[q].z;
+  }
+  char id[64];
+  snprintf(id, sizeof id, "wetted-band-%s", hull_tag(path));
+  check_true(id, same && taken > 100, "%s: ring-band route (%d planes between rings) = general walk bit for bit",
+             path, taken);
+  tds_section_release(&s1);
+  tds_section_release(&s2);
+  route_pair_close(&rp);
+}
+
 /* The end sections' route through a cap (shortcut 5: the loop across the
  * fore cap or the aft cap and the bands next to it, from the ring layout)
  * against the general walk, bit for bit, over roll -40..40, pitch
@@ -2164,6 +2201,8 @@ int main(void)
   test_cap("hulls/box.hull");
   test_cap("hulls/wigley.hull");
   test_cap("hulls/series60.hull");
+  test_band("hulls/wigley.hull");
+  test_band("hulls/series60.hull");
   test_plain_clip("hulls/box.hull");
   test_plain_clip("hulls/wigley.hull");
   test_plain_clip("hulls/series60.hull");
@@ -2179,6 +2218,7 @@ int main(void)
   test_single("hulls/wigley.hull");
   test_single("hulls/series60.hull");
   test_cap("hulls/series60.hull");
+  test_band("hulls/series60.hull");
   g_diagonals = 0;
   test_isa();
   return check_summary();
